@@ -1,0 +1,70 @@
+"""Input checks shared by the models; each raises TreadexError naming the input."""
+
+import math
+
+import numpy as np
+
+from .errors import TreadexError, describe
+
+
+def as_finite_array(name, value):
+    """``value`` as a float array; NaN or inf raise, naming the first bad element."""
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise TreadexError(f"{name}: expected numbers, got {describe(value)}") from None
+    bad = ~np.isfinite(array)
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f" at element {index}" if array.ndim else ""
+        raise TreadexError(f"{name}: must be finite, got {float(array[bad][0])!r}{where}")
+    return array
+
+
+def positive_scalar(name, value, unit=""):
+    """``value`` as a finite float > 0."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise TreadexError(f"{name}: expected a number, got {describe(value)}") from None
+    if not math.isfinite(number) or number <= 0:
+        suffix = f" {unit}" if unit else ""
+        raise TreadexError(f"{name}: must be > 0, got {number!r}{suffix}")
+    return number
+
+
+def in_range(name, array, low, high):
+    """Raise unless every element lies in [low, high]."""
+    bad = (array < low) | (array > high)
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise TreadexError(
+            f"{name}: must lie in [{low:g}, {high:g}], got {float(array[bad][0])!r} at element {index}"
+        )
+
+
+def non_negative(name, array):
+    """Raise unless every element is ≥ 0."""
+    bad = array < 0
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise TreadexError(f"{name}: must be >= 0, got {float(array[bad][0])!r} at element {index}")
+
+
+def binary(name, array):
+    """Raise unless every element is 0 or 1."""
+    bad = (array != 0) & (array != 1)
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise TreadexError(f"{name}: must be 0 or 1, got {float(array[bad][0])!r} at element {index}")
+
+
+def same_shape(**arrays):
+    """Raise unless all named arrays have one shape."""
+    shapes = {name: np.shape(a) for name, a in arrays.items()}
+    first_name, first_shape = next(iter(shapes.items()))
+    for name, shape in shapes.items():
+        if shape != first_shape:
+            raise TreadexError(
+                f"{name}: shape {shape} differs from {first_name} shape {first_shape}"
+            )

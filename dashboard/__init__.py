@@ -1,0 +1,1 @@
+"""The treadex Panel app (arrives with the dashboard issue); holds no physics."""
