@@ -15,3 +15,7 @@ def describe(value, limit=60):
     text = repr(value)
     text = " ".join(text.split())
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+class TreadexWarning(UserWarning):
+    """A result is valid but outside where the method or a model is accurate."""
