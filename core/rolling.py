@@ -1,0 +1,180 @@
+"""The rolling tire: Eq. 7-8 at every step, for all steps at once.
+
+At step k the patch (fixed) holds material rows ``m = k − i + n − 1`` of the tread
+band and the road (see :mod:`core.kinematics`). Eq. 8 gives
+
+    P_avg(k) = (F_t/A − Σ R·IT) / Σ G·T
+
+and every output is a weighted sum over the patch of the two moving fields
+``T`` and ``Q = R·IT``:
+
+    S_W[U](k) = Σ_i Σ_j W[i, j] · U[k − i + n − 1, j]
+
+a cross-correlation along the rolling direction, summed over the columns.
+All of them are computed with FFTs for all steps at once (cost ~ (K+n)·m·log per
+weight instead of K·n·m), and frames are built only when asked. The total force
+is constant by construction (Eq. 5 holds at each step): the excitation lives in
+how the force is distributed — its centre, its moments, and the zone forces.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.fft
+
+from . import _checks
+from .errors import TreadexError
+from .kinematics import RollingKinematics, material_tread_rows
+
+
+@dataclass(frozen=True)
+class RollingInput:
+    """The arrays of one run, already on one grid (SI)."""
+
+    G: np.ndarray  #: patch global distribution, (n, m) [-]
+    T_band: np.ndarray  #: tread band T, (N_c, m) [-]
+    IT_band: np.ndarray  #: tread band IT, (N_c, m) [-]
+    R_road: np.ndarray  #: road texture pressure, (≥ K+n−1, m) [Pa]
+    load: float  #: F_t [N]
+    dx: float  #: element length along rolling [m]
+    dy: float  #: element width [m]
+    zones: dict = field(default_factory=dict)  #: name → (n, m) bool mask
+    probes: tuple = ()  #: (row, column) elements of the patch
+    start_row: int = 0  #: tread row at the leading edge at step 0
+
+    @property
+    def area(self):
+        """Element area dx·dy [m²]."""
+        return self.dx * self.dy
+
+
+def patch_coordinates(shape, dx, dy):
+    """Element centres x (forward from the patch centre) and y (lateral) [m].
+
+    Row i: ``x = (n/2 − i − 0.5)·dx``; column j: ``y = (j + 0.5 − m/2)·dy``.
+    """
+    n, m = shape
+    x = (n / 2 - np.arange(n) - 0.5) * dx
+    y = (np.arange(m) + 0.5 - m / 2) * dy
+    return x, y
+
+
+def material_fields(setup, kinematics):
+    """The moving fields T[m, j] and Q[m, j] = R·IT along the material rows m."""
+    n = setup.G.shape[0]
+    rows = material_tread_rows(kinematics.steps, n, setup.T_band.shape[0], setup.start_row)
+    T = setup.T_band[rows]
+    Q = setup.R_road[: rows.size] * setup.IT_band[rows]
+    return T, Q
+
+
+def _correlate(weights, field_spectrum, length, steps):
+    """S_W(k) for each patch weight W against one moving field (given as its rfft)."""
+    out = np.empty((len(weights), steps))
+    for z, weight in enumerate(weights):
+        spectrum = scipy.fft.rfft(weight[::-1], n=length, axis=0, workers=-1)  # rows flipped: r = n−1−i
+        out[z] = scipy.fft.irfft(np.einsum("fm,fm->f", spectrum.conj(), field_spectrum), n=length)[:steps]
+    return out
+
+
+def validate_rolling_input(setup, kinematics):
+    """Check shapes, ranges and lengths; raise TreadexError naming what is wrong."""
+    G = _checks.as_finite_array("G", setup.G)
+    if G.ndim != 2:
+        raise TreadexError(f"G: must be a 2-D patch, got shape {G.shape}")
+    n, m = G.shape
+    _checks.non_negative("G", G)
+    for name in ("T_band", "IT_band", "R_road"):
+        array = _checks.as_finite_array(name, getattr(setup, name))
+        if array.ndim != 2 or array.shape[1] != m:
+            raise TreadexError(f"{name}: must have {m} columns like the patch, got shape {array.shape}")
+    _checks.same_shape(T_band=setup.T_band, IT_band=setup.IT_band)
+    _checks.in_range("T_band", setup.T_band, 0.0, 1.0)
+    _checks.binary("IT_band", setup.IT_band)
+    _checks.non_negative("R_road", setup.R_road)
+    if setup.R_road.shape[0] < kinematics.road_rows_needed:
+        raise TreadexError(
+            f"road: {setup.R_road.shape[0]} rows ({setup.R_road.shape[0] * setup.dx:.6g} m) is shorter than "
+            f"the {kinematics.road_rows_needed} rows ({kinematics.road_rows_needed * setup.dx:.6g} m) the run needs"
+        )
+    if kinematics.patch_rows != n:
+        raise TreadexError(f"kinematics: patch_rows {kinematics.patch_rows} differs from G rows {n}")
+    if abs(kinematics.element_length - setup.dx) > 1e-12 * setup.dx:
+        raise TreadexError(f"kinematics: element_length {kinematics.element_length} m differs from dx {setup.dx} m")
+    for name, mask in setup.zones.items():
+        if np.shape(mask) != (n, m):
+            raise TreadexError(f"zone {name!r}: mask shape {np.shape(mask)} differs from the patch {(n, m)}")
+    for probe in setup.probes:
+        i, j = probe
+        if not (0 <= i < n and 0 <= j < m):
+            raise TreadexError(f"probe {tuple(probe)}: outside the patch of {n} × {m} elements")
+    _checks.positive_scalar("load", setup.load, "N")
+
+
+def roll(setup, kinematics):
+    """Solve Eq. 7-8 at every step of a run and reduce to histories (fast path).
+
+    Parameters
+    ----------
+    setup : RollingInput
+        Patch G, tread band T/IT, road R, load, grid and requested zones/probes.
+    kinematics : RollingKinematics
+        Steps and time step of the run.
+
+    Returns
+    -------
+    RollingResult
+        Histories of P_avg, total force, CoP, moments, zone and probe forces, with
+        frames on demand.
+    """
+    from .rolling_result import RollingResult
+
+    validate_rolling_input(setup, kinematics)
+    G = np.asarray(setup.G, float)
+    n, m = G.shape
+    K = kinematics.steps
+    A = setup.area
+    x, y = patch_coordinates(G.shape, setup.dx, setup.dy)
+    T, Q = material_fields(setup, kinematics)
+    length = scipy.fft.next_fast_len(T.shape[0], real=True)
+    T_spectrum = scipy.fft.rfft(T, n=length, axis=0, workers=-1)
+    Q_spectrum = scipy.fft.rfft(Q, n=length, axis=0, workers=-1)
+
+    ones = np.ones((n, m))
+    X = np.broadcast_to(x[:, None], (n, m))
+    Y = np.broadcast_to(y[None, :], (n, m))
+    masks = [np.asarray(mask, float) for mask in setup.zones.values()]
+    base = [ones, X, Y, *masks]
+    on_T = _correlate([w * G for w in base], T_spectrum, length, K)
+    on_Q = _correlate(base, Q_spectrum, length, K)
+
+    bearing, texture = on_T[0], on_Q[0]
+    bad = np.flatnonzero(bearing <= 1e-12 * max(1.0, np.abs(bearing).max()))
+    if bad.size:
+        k = int(bad[0])
+        raise TreadexError(f"step {k} (t = {k * kinematics.time_step:.6g} s): sum(G*T) is 0, no load-bearing tread in the patch")
+    p_avg = (setup.load / A - texture) / bearing
+    negative = np.flatnonzero(p_avg < 0)
+    if negative.size:
+        k = int(negative[0])
+        raise TreadexError(
+            f"P_avg: is {p_avg[k]:.6g} Pa < 0 at step {k} (t = {k * kinematics.time_step:.6g} s): the texture "
+            f"pressure carries {texture[k] * A:.6g} N, more than the load {setup.load:.6g} N; lower the bedding "
+            "stiffness or raise the reference percentile"
+        )
+    forces = A * (p_avg * on_T + on_Q)  # [total, pitching moment, rolling moment, zones...]
+    probe_rows = np.array([p[0] for p in setup.probes], int)
+    probe_cols = np.array([p[1] for p in setup.probes], int)
+    k = np.arange(K)[:, None]
+    material = k - probe_rows[None, :] + n - 1
+    probe_force = A * (G[probe_rows, probe_cols] * T[material, probe_cols] * p_avg[:, None] + Q[material, probe_cols])
+    return RollingResult(
+        setup=setup,
+        kinematics=kinematics,
+        p_avg=p_avg,
+        total_force=forces[0],
+        pitching_moment=forces[1],
+        rolling_moment=forces[2],
+        zone_force={name: forces[3 + z] for z, name in enumerate(setup.zones)},
+        probe_force=probe_force.T.copy(),
+    )
