@@ -6,7 +6,7 @@ band and the road (see :mod:`core.kinematics`). Eq. 8 gives
     P_avg(k) = (F_t/A − Σ R·IT) / Σ G·T
 
 and every output is a weighted sum over the patch of the two moving fields
-``T`` and ``Q = R·IT``:
+``T`` and ``Q = R·IT`` (R acts only inside the patch outline C):
 
     S_W[U](k) = Σ_i Σ_j W[i, j] · U[k − i + n − 1, j]
 
@@ -41,6 +41,12 @@ class RollingInput:
     zones: dict = field(default_factory=dict)  #: name → (n, m) bool mask
     probes: tuple = ()  #: (row, column) elements of the patch
     start_row: int = 0  #: tread row at the leading edge at step 0
+    contact: np.ndarray = None  #: patch outline (n, m) bool; R acts only inside; default G > 0
+
+    @property
+    def contact_mask(self):
+        """Elements inside the outline, where road texture presses [bool]."""
+        return np.asarray(self.G) > 0 if self.contact is None else np.asarray(self.contact, bool)
 
     @property
     def area(self):
@@ -101,6 +107,8 @@ def validate_rolling_input(setup, kinematics):
         raise TreadexError(f"kinematics: patch_rows {kinematics.patch_rows} differs from G rows {n}")
     if abs(kinematics.element_length - setup.dx) > 1e-12 * setup.dx:
         raise TreadexError(f"kinematics: element_length {kinematics.element_length} m differs from dx {setup.dx} m")
+    if np.shape(setup.contact_mask) != (n, m):
+        raise TreadexError(f"contact: mask shape {np.shape(setup.contact_mask)} differs from the patch {(n, m)}")
     for name, mask in setup.zones.items():
         if np.shape(mask) != (n, m):
             raise TreadexError(f"zone {name!r}: mask shape {np.shape(mask)} differs from the patch {(n, m)}")
@@ -146,7 +154,8 @@ def roll(setup, kinematics):
     masks = [np.asarray(mask, float) for mask in setup.zones.values()]
     base = [ones, X, Y, *masks]
     on_T = _correlate([w * G for w in base], T_spectrum, length, K)
-    on_Q = _correlate(base, Q_spectrum, length, K)
+    inside = setup.contact_mask.astype(float)
+    on_Q = _correlate([w * inside for w in base], Q_spectrum, length, K)
 
     bearing, texture = on_T[0], on_Q[0]
     bad = np.flatnonzero(bearing <= 1e-12 * max(1.0, np.abs(bearing).max()))
@@ -167,7 +176,7 @@ def roll(setup, kinematics):
     probe_cols = np.array([p[1] for p in setup.probes], int)
     k = np.arange(K)[:, None]
     material = k - probe_rows[None, :] + n - 1
-    probe_force = A * (G[probe_rows, probe_cols] * T[material, probe_cols] * p_avg[:, None] + Q[material, probe_cols])
+    probe_force = A * (G[probe_rows, probe_cols] * T[material, probe_cols] * p_avg[:, None] + inside[probe_rows, probe_cols] * Q[material, probe_cols])
     return RollingResult(
         setup=setup,
         kinematics=kinematics,

@@ -65,7 +65,7 @@ class RollingResult:
         k = np.arange(start, stop)[:, None]
         material = k - np.arange(n)[None, :] + n - 1  # (steps, n)
         rows = tread_rows[material]
-        return s.G * s.T_band[rows] * self.p_avg[start:stop, None, None] + s.R_road[material] * s.IT_band[rows]
+        return s.G * s.T_band[rows] * self.p_avg[start:stop, None, None] + s.contact_mask * s.R_road[material] * s.IT_band[rows]
 
     def to_dataframe(self):
         """One row per step: time, P_avg, total force, CoP, moments, zones and probes (SI)."""

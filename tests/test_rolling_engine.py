@@ -43,6 +43,8 @@ def rolling_cases(draw):
     T = np.maximum(T, 0.6)
     IT = (T == 1.0).astype(float)
     G = 0.2 + rng.random((n, m))
+    G[rng.random((n, m)) < 0.25] = 0.0  # outside the outline: no texture pressure either
+    G[n // 2] = 1.0
     steps = draw(st.integers(n, 3 * n_c))
     R = 50.0 * rng.random((steps + n - 1 + draw(st.integers(0, 5)), m))
     probes = tuple((int(rng.integers(0, n)), int(rng.integers(0, m))) for _ in range(3))
