@@ -1,0 +1,217 @@
+"""Compose a rolling run from a tread pattern, a footprint, a road and an operating point.
+
+Like pvlib's ModelChain this module only wires the stages together: it checks that
+the grids agree, centres the tread band and the road under the patch, turns the
+road heights into the texture pressure R (Winkler bedding, one reference level
+h_ref for the whole run), builds the standard zones, and calls :func:`core.rolling.roll`.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _checks
+from .errors import TreadexError
+from .kinematics import rolling_kinematics
+from .road_pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
+from .rolling import RollingInput, roll
+from .spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
+from .tread_dynamics import rod_natural_frequencies, wave_speed_from_density
+from .units import CUBIC_INCH, INCH, POUND_MASS, PSI
+from .zones import edge_bands, lateral_bands, rib_columns
+
+#: The paper's compound: 520 psi, 0.0415 lb/in³, 0.3 in tread height.
+PAPER_MODULUS = 520 * PSI
+PAPER_DENSITY = 0.0415 * POUND_MASS / CUBIC_INCH
+PAPER_TREAD_DEPTH = 0.3 * INCH
+
+
+@dataclass(frozen=True)
+class TreadCompound:
+    """Tread compound and depth: the rod natural frequency and the default bedding (SI)."""
+
+    modulus: float = PAPER_MODULUS  #: E [Pa]
+    density: float = PAPER_DENSITY  #: ρ [kg/m³]
+    depth: float = PAPER_TREAD_DEPTH  #: tread depth h [m]
+
+    def __post_init__(self):
+        for name, unit in (("modulus", "Pa"), ("density", "kg/m^3"), ("depth", "m")):
+            _checks.positive_scalar(name, getattr(self, name), unit)
+
+    @property
+    def natural_frequency(self):
+        """Quarter-wave rod fundamental C/(4h) [Hz]: the quasi-static limit of the method."""
+        return float(rod_natural_frequencies(wave_speed_from_density(self.modulus, self.density), self.depth, 1)[0])
+
+
+@dataclass(frozen=True)
+class RollingOptions:
+    """What to follow and how to sample (SI)."""
+
+    edge_band_fraction: float = 0.1  #: edge-band depth as a share of the centre contact length [-]
+    lateral_bands: int = 6  #: number of lateral bands that partition the width [-]
+    ribs: bool = True  #: add one zone per rib found between circumferential grooves
+    masks: dict = field(default_factory=dict)  #: user zones: name → (n, m) bool mask
+    probes: tuple = ()  #: (row, column) patch elements to follow
+    start_row: int = 0  #: tread row at the leading edge at t = 0
+    upper_frequency: float = 2500.0  #: upper frequency of interest [Hz]
+    stiffness: float = None  #: bedding stiffness k [Pa/m]; default E/h of the compound
+    reference_percentile: float = DEFAULT_PERCENTILE  #: h_ref percentile of the heights under the patch [%]
+
+
+@dataclass(frozen=True, eq=False)
+class RollingRun:
+    """A finished run: the histories and what a designer reads next to them."""
+
+    result: object  #: :class:`core.rolling_result.RollingResult`
+    tread: object
+    footprint: object
+    road: object
+    compound: TreadCompound
+    stiffness: float  #: bedding stiffness used [Pa/m]
+    reference_height: float  #: h_ref used [m]
+    lateral_offset: int  #: tread columns left of the patch (centring) [-]
+
+    @property
+    def kinematics(self):
+        return self.result.kinematics
+
+    @property
+    def pitch_frequency(self):
+        """Pitch passing frequency of the mean pitch [Hz]."""
+        return pitch_frequency(self.tread.pitch_count, self.kinematics.rotation_frequency)
+
+    @property
+    def tread_natural_frequency(self):
+        """Quasi-static limit C/(4h) [Hz]."""
+        return self.compound.natural_frequency
+
+    def spectrum(self, zone="leading", window="hann", max_frequency=None):
+        """Amplitude spectrum of a zone force history [N].
+
+        A :class:`~core.errors.TreadexWarning` is issued when ``max_frequency`` [Hz],
+        the top of the band asked for, lies above the quasi-static limit.
+        """
+        if max_frequency is not None:
+            check_quasi_static(max_frequency, self.tread_natural_frequency)
+        if zone not in self.result.zone_force:
+            raise TreadexError(f"zone: {zone!r} is not one of {sorted(self.result.zone_force)}")
+        return amplitude_spectrum(self.result.zone_force[zone], self.kinematics.time_step, window=window, unit="N")
+
+    def dominant_frequency(self, zone="leading"):
+        """Frequency of the largest non-DC peak of a zone's amplitude spectrum [Hz]."""
+        s = self.spectrum(zone)
+        return float(s.frequency[1 + int(np.argmax(s.values[1:]))])
+
+
+def _same_grid(tread, footprint, road):
+    """Raise unless tread, footprint and road share dx and dy, naming every value."""
+    for axis in ("dx", "dy"):
+        values = {"tread": getattr(tread, axis), "footprint": getattr(footprint, axis), "road": getattr(road, axis)}
+        if max(values.values()) - min(values.values()) > 1e-9 * max(values.values()):
+            listed = ", ".join(f"{k} {v * 1e3:.6g} mm" for k, v in values.items())
+            raise TreadexError(
+                f"element size: {axis} differs ({listed}); build all three at one element size"
+            )
+
+
+def _centred_columns(total, needed, what, dy):
+    if total < needed:
+        raise TreadexError(
+            f"{what}: {total} columns ({total * dy * 1e3:.6g} mm) is narrower than the patch "
+            f"({needed} columns, {needed * dy * 1e3:.6g} mm)"
+        )
+    start = (total - needed) // 2
+    return start, slice(start, start + needed)
+
+
+def standard_zones(footprint, IT_band, options):
+    """Leading and trailing bands, lateral bands, ribs and user masks on the patch."""
+    contact = footprint.mask
+    n, m = contact.shape
+    centre_rows = int(contact[:, m // 2].sum())
+    band_rows = max(1, int(round(options.edge_band_fraction * centre_rows)))
+    leading, trailing = edge_bands(contact, band_rows)
+    zones = {"leading": leading, "trailing": trailing}
+    for b, mask in enumerate(lateral_bands((n, m), options.lateral_bands), start=1):
+        zones[f"band_{b}"] = mask
+    if options.ribs:
+        ribs = rib_columns(IT_band)
+        if len(ribs) > 1:
+            columns = np.arange(m)
+            for r, (a, b) in enumerate(ribs, start=1):
+                zones[f"rib_{r}"] = np.broadcast_to((columns >= a) & (columns < b), (n, m)) & contact
+    for name, mask in options.masks.items():
+        if name in zones:
+            raise TreadexError(f"masks: zone name {name!r} is taken by a standard zone")
+        zones[name] = np.asarray(mask, bool)
+    return zones
+
+
+def simulate_rolling(
+    tread, footprint, road, load, speed, revolutions=None, distance=None, duration=None,
+    compound=None, options=None,
+):
+    """Roll a tread over a road through a footprint: Eq. 7-8 at every step.
+
+    Parameters
+    ----------
+    tread : core.tread_pattern.TreadPattern
+        The periodic tread band (rows along the circumference).
+    footprint : core.footprint.Footprint
+        G on the patch grid (row 0 = leading edge).
+    road : core.road.RoadSurface
+        Road heights; at least as long as the rolled distance plus one patch.
+    load : float
+        Wheel load F_t [N].
+    speed : float
+        Rolling speed V [m/s].
+    revolutions, distance, duration : float, optional
+        Run length in revolutions [-], metres [m] or seconds [s]; give one (default one revolution).
+    compound : TreadCompound, optional
+        Compound and tread depth (the paper's by default).
+    options : RollingOptions, optional
+        Zones, probes, bedding and frequency range.
+
+    Returns
+    -------
+    RollingRun
+    """
+    compound = compound or TreadCompound()
+    options = options or RollingOptions()
+    if revolutions is None and distance is None and duration is None:
+        revolutions = 1.0
+    _same_grid(tread, footprint, road)
+    n, m = footprint.shape
+    kinematics = rolling_kinematics(
+        speed, footprint.dx, tread.circumferential_length, n, revolutions, distance, duration, options.upper_frequency
+    )
+    offset, tread_cols = _centred_columns(tread.shape[1], m, "tread band", tread.dy)
+    _, road_cols = _centred_columns(road.shape[1], m, "road", road.dy)
+    rows = kinematics.road_rows_needed
+    if road.shape[0] < rows:
+        raise TreadexError(
+            f"road: {road.length:.6g} m long, shorter than the {rows * road.dx:.6g} m the run needs "
+            f"(rolled distance {kinematics.distance:.6g} m + one patch {n * road.dx:.6g} m)"
+        )
+    heights = road.heights[:rows, road_cols]
+    k = bedding_stiffness(compound.modulus, compound.depth) if options.stiffness is None else options.stiffness
+    h_ref = reference_height(heights, options.reference_percentile)
+    R_road = texture_pressure(heights, k, h_ref)
+    T_band = np.asarray(tread.T[:, tread_cols], float)
+    IT_band = np.asarray(tread.IT[:, tread_cols], float)
+    setup = RollingInput(
+        G=footprint.G, T_band=T_band, IT_band=IT_band, R_road=R_road, load=load, dx=footprint.dx, dy=footprint.dy,
+        zones=standard_zones(footprint, IT_band, options), probes=tuple(tuple(p) for p in options.probes),
+        start_row=options.start_row, contact=footprint.mask,
+    )
+    try:
+        result = roll(setup, kinematics)
+    except TreadexError as exc:
+        if not str(exc).startswith("P_avg:"):
+            raise
+        raise TreadexError(f"{exc} (k = {k / 1e9:.4g} N/mm³, h_ref percentile {options.reference_percentile:g})") from None
+    return RollingRun(
+        result=result, tread=tread, footprint=footprint, road=road, compound=compound, stiffness=k,
+        reference_height=h_ref, lateral_offset=offset,
+    )
