@@ -75,3 +75,26 @@ def read_csv_table(path, name="TABLE"):
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise TreadexError(f"{name}: cannot read CSV {path}: {first}") from None
+
+
+class Prefixed:
+    """Adds a parser's options under a prefix: ``--length-mm`` → ``--patch-length-mm``.
+
+    Lets one command reuse another command's option set (``treadex roll`` takes
+    the footprint and road options as ``--patch-…`` and ``--road-…``).
+    """
+
+    def __init__(self, parser, prefix):
+        self.parser = parser
+        self.prefix = prefix
+
+    def add_argument(self, flag, **kwargs):
+        name = flag[2:]
+        kwargs.setdefault("dest", f"{self.prefix}{name}".replace("-", "_"))
+        return self.parser.add_argument(f"--{self.prefix}{name}", **kwargs)
+
+
+def strip_prefix(args, prefix):
+    """The options added through :class:`Prefixed` ``prefix``, under their plain names."""
+    key = prefix.replace("-", "_")
+    return argparse.Namespace(**{k[len(key):]: v for k, v in vars(args).items() if k.startswith(key)})

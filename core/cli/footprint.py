@@ -28,9 +28,18 @@ def register(subparsers):
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--length-mm", type=positive, required=True,
+    add_footprint_options(parser)
+    parser.add_argument("--preview", metavar="G.png", help="write a colour-mapped PNG of G")
+    parser.add_argument("--out", metavar="G.csv", help="write G as a CSV grid (row 0 = leading edge)")
+    add_json_option(parser)
+    parser.set_defaults(run=run)
+
+
+def add_footprint_options(parser, required=True, element=True):
+    """The options that define G (shared with ``treadex roll`` as ``--patch-…``)."""
+    parser.add_argument("--length-mm", type=positive, required=required, default=None if required else 150.0,
                         help="centre contact length L [mm] (with --map: length covered by the map rows)")
-    parser.add_argument("--width-mm", type=positive, required=True,
+    parser.add_argument("--width-mm", type=positive, required=required,
                         help="contact width W [mm] (with --map: width covered by the map columns)")
     parser.add_argument("--shoulder-ratio", type=float, default=1.0,
                         help="shoulder/centre contact length, 0..2: 1 rectangle, <1 rounded (0 ellipse), >1 butterfly")
@@ -48,25 +57,31 @@ def register(subparsers):
                         help="lateral strength c in [0, 1]: low side at 1 - c of the high side")
     parser.add_argument("--cop-shift", type=float, default=0.0,
                         help="centre of pressure ahead of the patch centre, as a fraction of L (e.g. 0.03)")
-    parser.add_argument("--element-mm", type=positive, default=1.0, help="element length dx [mm] (default 1)")
-    parser.add_argument("--element-width-mm", type=positive, help="element width dy [mm] (default dx)")
+    if element:
+        parser.add_argument("--element-mm", type=positive, default=1.0, help="element length dx [mm] (default 1)")
+        parser.add_argument("--element-width-mm", type=positive, help="element width dy [mm] (default dx)")
     parser.add_argument("--map", metavar="FILE", help="measured pressure map: CSV grid or grey image")
     parser.add_argument("--invert", action="store_true", help="with an image --map: dark is high pressure")
     parser.add_argument("--threshold", type=float, default=0.0, help="with --map: values <= this are no contact")
-    parser.add_argument("--preview", metavar="G.png", help="write a colour-mapped PNG of G")
-    parser.add_argument("--out", metavar="G.csv", help="write G as a CSV grid (row 0 = leading edge)")
-    add_json_option(parser)
-    parser.set_defaults(run=run)
 
 
-def _build(args):
+def footprint_from_args(args, element_size=None, element_width=None, default_width=None):
+    """G from the options of :func:`add_footprint_options`.
+
+    ``element_size``/``element_width`` [m] override ``--element-mm`` (a roll takes the
+    tread's grid); ``default_width`` [m] stands in for an absent ``--width-mm``.
+    """
     mm = 1e-3
-    dx = args.element_mm * mm
-    dy = None if args.element_width_mm is None else args.element_width_mm * mm
+    dx = element_size if element_size is not None else args.element_mm * mm
+    if element_width is not None:
+        dy = element_width
+    else:
+        dy = None if getattr(args, "element_width_mm", None) is None else args.element_width_mm * mm
+    width = args.width_mm * mm if args.width_mm is not None else default_width
     if args.map:
         from ..measured_footprint import load_measured_footprint
 
-        return load_measured_footprint(args.map, args.length_mm * mm, args.width_mm * mm, dx, dy,
+        return load_measured_footprint(args.map, args.length_mm * mm, width, dx, dy,
                                        invert=args.invert, threshold=args.threshold)
     from ..footprint import parametric_footprint
 
@@ -76,7 +91,7 @@ def _build(args):
             f"exponent: {args.exponent:g} is used only by --profile power (got --profile {args.profile})"
         )
     return parametric_footprint(
-        args.length_mm * mm, args.width_mm * mm, dx, dy,
+        args.length_mm * mm, width, dx, dy,
         shoulder_ratio=args.shoulder_ratio, shape_exponent=args.shape_exponent, profile=args.profile,
         exponent=exponent, ramp=args.ramp, lateral=args.lateral, lateral_strength=args.lateral_strength,
         cop_shift=args.cop_shift,
@@ -89,7 +104,7 @@ def _clean(value_mm):
 
 
 def run(args):
-    fp = _build(args)
+    fp = footprint_from_args(args)
     mm = 1e-3
     if args.preview:
         from ._preview import write_preview

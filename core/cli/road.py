@@ -18,6 +18,7 @@ EPILOG = """examples:
 
 MM = 1e-3
 DEFAULT_WIDTH = 0.2  # m
+KINDS = ("smooth", "sine", "random", "aggregate", "file")
 
 
 def register(subparsers):
@@ -30,27 +31,7 @@ def register(subparsers):
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--kind", choices=("smooth", "sine", "random", "aggregate", "file"), required=True)
-    parser.add_argument("--mpd-mm", type=positive, default=0.8, help="target MPD for random/aggregate [mm] (default 0.8)")
-    parser.add_argument("--wavelength-mm", type=positive, default=10.0, help="sine wavelength [mm] (default 10)")
-    parser.add_argument("--amplitude-mm", type=float, default=0.5, help="sine amplitude [mm] (default 0.5)")
-    parser.add_argument("--direction-deg", type=float, default=0.0,
-                        help="sine wave direction from the rolling direction [deg] (0 = ridges across the road)")
-    parser.add_argument("--stone-mm", type=positive, default=10.0, help="aggregate: largest stone size [mm] (default 10)")
-    parser.add_argument("--coverage", type=float, default=0.7, help="aggregate: covered share, (0, 0.99] (default 0.7)")
-    parser.add_argument("--hurst", type=float, default=0.8, help="random: Hurst exponent H, (0, 1] (default 0.8)")
-    parser.add_argument("--rolloff-mm", type=positive, default=20.0, help="random: roll-off wavelength [mm] (default 20)")
-    parser.add_argument("--file", metavar="F", help="road file: .csv (grid, x,y,z or x,z profile), .npy or .crg")
-    parser.add_argument("--file-dx-mm", type=positive, help="sample spacing along the road of a file without coordinates [mm]")
-    parser.add_argument("--file-dy-mm", type=positive, help="lateral sample spacing of a file without coordinates [mm]")
-    parser.add_argument("--file-unit-mm", type=positive, default=1.0,
-                        help="CSV/.npy values are in this many mm (default 1: millimetres)")
-    parser.add_argument("--length-m", type=positive, default=None,
-                        help="road length [m] (default 5; with --kind file the whole file, checked if given)")
-    parser.add_argument("--width-mm", type=positive, default=None,
-                        help="road width [mm] (default 200; with --kind file the whole file, or 200 for a 1-D profile)")
-    parser.add_argument("--element-mm", type=positive, default=0.5, help="element size [mm] (default 0.5)")
-    parser.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    add_road_options(parser)
     parser.add_argument("--patch-length-mm", type=positive, default=150.0, help="patch length for R [mm] (default 150)")
     parser.add_argument("--patch-width-mm", type=positive, default=None, help="patch width for R [mm] (default min(160, road width))")
     parser.add_argument("--stiffness", type=float, default=None,
@@ -66,34 +47,70 @@ def register(subparsers):
     parser.set_defaults(run=run)
 
 
-def _road(args):
+def add_road_options(parser, required=True, element=True):
+    """The options that define the road surface (shared with ``treadex roll`` as ``--road-…``)."""
+    parser.add_argument("--kind", choices=KINDS, required=required, default=None if required else "random",
+                        help="road surface: " + ", ".join(KINDS) + ("" if required else " (default random)"))
+    parser.add_argument("--mpd-mm", type=positive, default=0.8, help="target MPD for random/aggregate [mm] (default 0.8)")
+    parser.add_argument("--wavelength-mm", type=positive, default=10.0, help="sine wavelength [mm] (default 10)")
+    parser.add_argument("--amplitude-mm", type=float, default=0.5, help="sine amplitude [mm] (default 0.5)")
+    parser.add_argument("--direction-deg", type=float, default=0.0,
+                        help="sine wave direction from the rolling direction [deg] (0 = ridges across the road)")
+    parser.add_argument("--stone-mm", type=positive, default=10.0, help="aggregate: largest stone size [mm] (default 10)")
+    parser.add_argument("--coverage", type=float, default=0.7, help="aggregate: covered share, (0, 0.99] (default 0.7)")
+    parser.add_argument("--hurst", type=float, default=0.8, help="random: Hurst exponent H, (0, 1] (default 0.8)")
+    parser.add_argument("--rolloff-mm", type=positive, default=20.0, help="random: roll-off wavelength [mm] (default 20)")
+    parser.add_argument("--file", metavar="F", help="road file: .csv (grid, x,y,z or x,z profile), .npy or .crg")
+    parser.add_argument("--file-dx-mm", type=positive, help="sample spacing along the road of a file without coordinates [mm]")
+    parser.add_argument("--file-dy-mm", type=positive, help="lateral sample spacing of a file without coordinates [mm]")
+    parser.add_argument("--file-unit-mm", type=positive, default=1.0,
+                        help="CSV/.npy values are in this many mm (default 1: millimetres)")
+    if element:
+        parser.add_argument("--length-m", type=positive, default=None,
+                            help="road length [m] (default 5; with --kind file the whole file, checked if given)")
+        parser.add_argument("--width-mm", type=positive, default=None,
+                            help="road width [mm] (default 200; with --kind file the whole file, or 200 for a 1-D profile)")
+        parser.add_argument("--element-mm", type=positive, default=0.5, help="element size [mm] (default 0.5)")
+    parser.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+
+
+def road_from_args(args, element_size=None, element_width=None, length=None, width=None):
+    """The road from the options of :func:`add_road_options`.
+
+    ``element_size``/``element_width``, ``length`` and ``width`` [m] override
+    ``--element-mm``, ``--length-m`` and ``--width-mm`` (a roll sets them from the
+    tread grid and the run).
+    """
     from .. import road as roads
 
-    dx = args.element_mm * MM
-    width = None if args.width_mm is None else args.width_mm * MM
+    dx = element_size if element_size is not None else args.element_mm * MM
+    dy = element_width
+    if width is None and getattr(args, "width_mm", None) is not None:
+        width = args.width_mm * MM
     if args.kind != "file" and width is None:
         width = DEFAULT_WIDTH
-    length = args.length_m
+    if length is None:
+        length = getattr(args, "length_m", None)
     if args.kind != "file" and length is None:
         length = 5.0
     if args.kind != "file" and args.file:
         raise TreadexError(f"file: --file is read only with --kind file (got --kind {args.kind})")
     if args.kind == "smooth":
-        return roads.smooth_road(length, width, dx)
+        return roads.smooth_road(length, width, dx, element_width=dy)
     if args.kind == "sine":
         return roads.sinusoidal_road(length, width, dx, wavelength=args.wavelength_mm * MM,
-                                     amplitude=args.amplitude_mm * MM, direction=args.direction_deg)
+                                     amplitude=args.amplitude_mm * MM, direction=args.direction_deg, element_width=dy)
     if args.kind == "random":
         return roads.random_road(length, width, dx, mpd=args.mpd_mm * MM, seed=args.seed,
-                                 rolloff_wavelength=args.rolloff_mm * MM, hurst=args.hurst)
+                                 rolloff_wavelength=args.rolloff_mm * MM, hurst=args.hurst, element_width=dy)
     if args.kind == "aggregate":
         return roads.aggregate_road(length, width, dx, stone_size=args.stone_mm * MM, coverage=args.coverage,
-                                    mpd=args.mpd_mm * MM, seed=args.seed)
+                                    mpd=args.mpd_mm * MM, seed=args.seed, element_width=dy)
     if not args.file:
         raise TreadexError("file: --kind file needs --file F")
     file_dx = None if args.file_dx_mm is None else args.file_dx_mm * MM
     file_dy = None if args.file_dy_mm is None else args.file_dy_mm * MM
-    return roads.load_road(args.file, dx, length=length, width=width, unit=args.file_unit_mm * MM,
+    return roads.load_road(args.file, dx, element_width=dy, length=length, width=width, unit=args.file_unit_mm * MM,
                            dx=file_dx, dy=file_dy or file_dx, profile_width=DEFAULT_WIDTH)
 
 
@@ -125,7 +142,7 @@ def run(args):
         check_percentile(args.reference_percentile)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RoadWarning)
-        road = _road(args)
+        road = road_from_args(args)
     for warning in caught:
         print(f"treadex road: warning: {warning.message}", file=sys.stderr)
     stats = road.statistics()

@@ -1,0 +1,120 @@
+"""``treadex roll``: roll a tread over a road through a footprint (Eq. 7-8 at every step)."""
+
+import argparse
+import sys
+import warnings
+
+from ..errors import TreadexError, TreadexWarning
+from ._common import add_json_option, emit_json, units_of
+from ._roll_args import add_roll_options, rolling_run_from_args
+
+EPILOG = """examples:
+  treadex roll summer-4rib --load-n 4000 --speed-kmh 80 --json
+  treadex roll block-tiebar --road-kind aggregate --road-mpd-mm 1.2 --load-n 4500 --speed-kmh 100 --out run.nc
+  treadex roll --tread tread.npz --patch-length-mm 140 --patch-cop-shift 0.03 --load-lbf 900 --speed-mph 50 --units us
+
+The total force is constant by construction (Eq. 5 at every step); the excitation
+that a treadless tire model receives lives in how that force is distributed:
+its centre, its moments and the forces of the zones.
+"""
+
+
+def register(subparsers):
+    parser = subparsers.add_parser(
+        "roll",
+        help="rolling tire: force histories, spectra and exports (Eq. 7-8 at each step)",
+        description="Shift the tread band and the road through the contact patch one element per step "
+        "(dt = dx/V), solve Eq. 7-8 at each step, and report the histories and their spectra.",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_roll_options(parser)
+    out = parser.add_argument_group("output")
+    out.add_argument("--out", metavar="result.nc", help="write the histories: .nc (NetCDF) or .csv")
+    out.add_argument("--force-field", metavar="FIELD.nc", help="write the force field (t, x, y): .nc, .csv (long) or .npz")
+    out.add_argument("--window-ms", metavar="START,STOP", help="time window of --force-field [ms] (default the first 10 steps)")
+    add_json_option(out)
+    parser.set_defaults(run=run)
+
+
+def _window(text, kinematics):
+    if text is None:
+        return 0, min(10, kinematics.steps)
+    try:
+        start, stop = (float(v) * 1e-3 for v in text.split(","))
+    except ValueError:
+        raise TreadexError(f"window-ms: expected START,STOP in ms, got {text!r}") from None
+    first, last = int(round(start / kinematics.time_step)), int(round(stop / kinematics.time_step))
+    if not 0 <= first < last <= kinematics.steps:
+        raise TreadexError(
+            f"window-ms: {text} must lie inside the run, 0 to {kinematics.duration * 1e3:.6g} ms, with START < STOP"
+        )
+    return first, last
+
+
+def run(args):
+    units = units_of(args)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", TreadexWarning)
+        roll = rolling_run_from_args(args)
+    for warning in caught:
+        print(f"treadex roll: warning: {warning.message}", file=sys.stderr)
+    result, kin = roll.result, roll.kinematics
+    if args.out:
+        if args.out.lower().endswith(".nc"):
+            result.to_xarray().to_netcdf(args.out, engine="h5netcdf")
+        elif args.out.lower().endswith(".csv"):
+            result.to_dataframe().to_csv(args.out)
+        else:
+            raise TreadexError(f"out: unknown format of {args.out!r} (use .nc or .csv)")
+    if args.force_field:
+        result.export_force_field(args.force_field, *_window(args.window_ms, kin))
+    force = units.label("force")
+    report = {
+        "units": units.name,
+        "pattern": roll.tread.name,
+        "dt_s": kin.time_step,
+        "steps": kin.steps,
+        "duration_s": kin.duration,
+        "distance_m": kin.distance,
+        "speed_m_s": kin.speed,
+        "nyquist_hz": kin.nyquist,
+        "frequency_resolution_hz": kin.frequency_resolution,
+        "rotation_frequency_hz": kin.rotation_frequency,
+        "pitch_count": roll.tread.pitch_count,
+        "pitch_frequency_hz": roll.pitch_frequency,
+        "dominant_frequency_hz": roll.dominant_frequency("leading"),
+        "max_equilibrium_error": result.equilibrium_error,
+        "tread_natural_frequency_hz": roll.tread_natural_frequency,
+        "quasi_static_below_hz": roll.tread_natural_frequency,
+        "patch_shape": list(roll.footprint.shape),
+        "element_mm": [roll.tread.dx * 1e3, roll.tread.dy * 1e3],
+        "load": units.from_si("force", roll.result.setup.load),
+        "force_unit": force,
+        "p_avg_mean": units.from_si("pressure", float(result.p_avg.mean())),
+        "pressure_unit": units.label("pressure"),
+        "zones": {
+            name: {"mean": units.from_si("force", float(f.mean())), "std": units.from_si("force", float(f.std()))}
+            for name, f in result.zone_force.items()
+        },
+        "cop_x_std": units.from_si("length", float(result.cop_x.std())),
+        "length_unit": units.label("length"),
+        "reference_height_mm": roll.reference_height * 1e3,
+        "stiffness_n_per_mm3": roll.stiffness / 1e9,
+        "warnings": [str(w.message) for w in caught],
+    }
+    if args.json:
+        emit_json(report)
+        return 0
+    out = sys.stdout
+    out.write(f"{roll.tread.name}: {kin.steps} steps of {kin.time_step * 1e6:.4g} µs at {kin.speed * 3.6:.4g} km/h "
+              f"({kin.distance:.4g} m, {kin.duration * 1e3:.4g} ms), patch {roll.footprint.shape[0]} x {roll.footprint.shape[1]} elements\n")
+    out.write(f"Nyquist {kin.nyquist:.6g} Hz, resolution {kin.frequency_resolution:.4g} Hz, rotation {kin.rotation_frequency:.4g} Hz\n")
+    out.write(f"pitch: {roll.tread.pitch_count} pitches, {roll.pitch_frequency:.6g} Hz; dominant leading-edge line "
+              f"{report['dominant_frequency_hz']:.6g} Hz\n")
+    out.write(f"tread natural frequency {roll.tread_natural_frequency:.6g} Hz: the method is quasi-static below it\n")
+    out.write(f"total force {units.from_si('force', float(result.total_force.mean())):.6g} {force} at every step "
+              f"(max equilibrium error {result.equilibrium_error:.2e}); the excitation is in its distribution:\n")
+    for name, stats in report["zones"].items():
+        out.write(f"  {name:<10} mean {stats['mean']:10.4g} {force}   std {stats['std']:9.4g} {force}\n")
+    return 0
