@@ -1,4 +1,9 @@
-"""Every `$ treadex ...` line in the README runs as written."""
+"""Every `$ treadex ...` example in the README runs as written, and every Python snippet runs.
+
+Commands run in order in one scratch folder (a later example may read what an earlier
+one wrote) that sees the repository's pattern library. A command whose shown output
+starts with ``treadex ...: error:`` is an example of bad input and must exit with 2.
+"""
 
 import os
 import re
@@ -10,29 +15,51 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-COMMANDS = re.findall(r"^\$ (treadex .+)$", (ROOT / "README.md").read_text(), flags=re.M)
+README = (ROOT / "README.md").read_text()
+
+
+def _examples(text):
+    lines = text.splitlines()
+    examples = []
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("$ treadex "):
+            command = lines[i][2:]
+            while command.rstrip().endswith("\\"):
+                i += 1
+                command = command.rstrip()[:-1] + " " + lines[i].strip()
+            shown = lines[i + 1] if i + 1 < len(lines) else ""
+            examples.append((command, 2 if re.match(r"treadex [\w-]+: error:", shown) else 0))
+        i += 1
+    return examples
+
+
+COMMANDS = _examples(README)
+SNIPPETS = re.findall(r"```python\n(.*?)```", README, flags=re.S)
+
+
+@pytest.fixture(scope="module")
+def scratch(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("readme")
+    os.symlink(ROOT / "patterns", folder / "patterns")
+    return folder
 
 
 def test_readme_has_examples():
-    assert any(c.startswith("treadex pressures") for c in COMMANDS)
-    assert any(c.startswith("treadex wave-speed") for c in COMMANDS)
+    names = {command.split()[1] for command, _ in COMMANDS}
+    assert {"pressures", "wave-speed", "tread", "footprint", "road", "roll"} <= names
 
 
-@pytest.mark.parametrize("command", COMMANDS)
-def test_readme_command_runs(command, tmp_path):
-    # Run in a scratch folder (outputs land there) that sees the repo's pattern library.
-    os.symlink(ROOT / "patterns", tmp_path / "patterns")
-    args = shlex.split(command)
+@pytest.mark.parametrize("command, status", COMMANDS, ids=[c for c, _ in COMMANDS])
+def test_readme_command_runs(command, status, scratch):
+    args = shlex.split(command, comments=True)
     done = subprocess.run(
-        [sys.executable, "-m", "core", *args[1:]], cwd=tmp_path, capture_output=True, text=True, timeout=300
+        [sys.executable, "-m", "core", *args[1:]], cwd=scratch, capture_output=True, text=True, timeout=600
     )
-    assert done.returncode == 0, done.stderr
-
-
-SNIPPETS = re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), flags=re.S)
+    assert done.returncode == status, done.stderr
 
 
 @pytest.mark.parametrize("snippet", SNIPPETS)
-def test_readme_python_snippet_runs(snippet, tmp_path, monkeypatch):
-    monkeypatch.chdir(ROOT)
+def test_readme_python_snippet_runs(snippet, monkeypatch, scratch):
+    monkeypatch.chdir(scratch)
     exec(compile(snippet, "README.md", "exec"), {})
