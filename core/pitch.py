@@ -212,7 +212,7 @@ def pitch_row_weights(layout, source_pitches, n_source_rows, n_elements):
     scipy.sparse.csr_matrix
         Shape (n_elements, n_source_rows); rows sum to 1.
     """
-    from .tread_grid import overlap_matrix
+    from .grid_resample import overlap_matrix
 
     by_letter = {}
     for pitch in source_pitches:

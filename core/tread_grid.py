@@ -21,6 +21,7 @@ import numpy as np
 
 from . import _checks
 from .errors import TreadexError
+from .grid_resample import overlap_matrix
 
 #: Contacting fraction at or above which an element's IT is 1 [-].
 IT_THRESHOLD = 0.5
@@ -43,50 +44,6 @@ def element_count(extent, size, name="element size"):
             f"{name}: {size * 1e3:g} mm is larger than the image ({extent * 1e3:g} mm)"
         )
     return max(1, int(round(extent / size)))
-
-
-def overlap_matrix(out_edges, cell_lo, cell_hi, cell_source, n_source):
-    """Sparse area-average weights of source cells in output cells.
-
-    Parameters
-    ----------
-    out_edges : array_like
-        Increasing edges of the output cells (n_out + 1 values), any length unit.
-    cell_lo, cell_hi : array_like
-        Extent of each (placed) source cell in the same unit, covering the
-        output range without gaps.
-    cell_source : array_like of int
-        Source pixel index of each placed cell (a pixel may be placed several times).
-    n_source : int
-        Number of source pixels.
-
-    Returns
-    -------
-    scipy.sparse.csr_matrix
-        W of shape (n_out, n_source); ``W[k, j]`` is the fraction of output cell k
-        covered by source pixel j, so each row sums to 1.
-
-    Examples
-    --------
-    >>> W = overlap_matrix([0, 1.5, 3], [0, 1, 2], [1, 2, 3], [0, 1, 2], 3)
-    >>> W.toarray().round(4).tolist()
-    [[0.6667, 0.3333, 0.0], [0.0, 0.3333, 0.6667]]
-    """
-    from scipy.sparse import csr_matrix
-
-    edges = np.asarray(out_edges, dtype=float)
-    lo, hi = np.asarray(cell_lo, dtype=float), np.asarray(cell_hi, dtype=float)
-    source = np.asarray(cell_source, dtype=np.int64)
-    first = np.clip(np.searchsorted(edges, lo, side="right") - 1, 0, edges.size - 2)
-    last = np.clip(np.searchsorted(edges, hi, side="left") - 1, 0, edges.size - 2)
-    spans = last - first + 1
-    cell = np.repeat(np.arange(lo.size), spans)
-    out = np.repeat(first, spans) + (np.arange(cell.size) - np.repeat(np.cumsum(spans) - spans, spans))
-    overlap = np.minimum(hi[cell], edges[out + 1]) - np.maximum(lo[cell], edges[out])
-    keep = overlap > 0
-    cell, out, overlap = cell[keep], out[keep], overlap[keep]
-    weights = overlap / np.diff(edges)[out]
-    return csr_matrix((weights, (out, source[cell])), shape=(edges.size - 1, n_source))
 
 
 def axis_weights(n_pixels, n_elements):

@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from core.errors import TreadexError
-from core.grid_resample import area_average, overlap_matrix
+from core.grid_resample import area_average, uniform_overlap_matrix
 from core.road import (
     ExtrudedProfileWarning,
     RoadSurface,
@@ -111,7 +111,7 @@ def test_area_average_conserves_integral_and_blocks():
     np.testing.assert_allclose(coarse, fine.reshape(4, 3, 3, 3).mean(axis=(1, 3)))
     odd = area_average(fine, 1.0, 1.0, 2.5, 2.0, (5, 5))  # covers the whole 12 x 9 source (12.5 x 10)
     assert odd.sum() * 5.0 == pytest.approx(fine.sum())
-    w = overlap_matrix(3, 1.0, 2, 1.5).toarray()
+    w = uniform_overlap_matrix(3, 1.0, 2, 1.5).toarray()
     np.testing.assert_allclose(w, [[2 / 3, 1 / 3, 0], [0, 1 / 3, 2 / 3]])
 
 

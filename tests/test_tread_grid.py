@@ -14,9 +14,9 @@ from core.tread_grid import (
     axis_weights,
     contact_to_it,
     element_count,
-    overlap_matrix,
     resample_to_elements,
 )
+from core.grid_resample import overlap_matrix
 
 
 def reference_box_average(values, n_rows, n_cols):
