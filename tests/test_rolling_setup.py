@@ -134,3 +134,14 @@ def test_bad_input(change, message):
     with pytest.raises(TreadexError, match=message):
         simulate_rolling(tread, footprint, road, change.get("load", 3000.0), change.get("speed", 20.0),
                          options=RollingOptions(upper_frequency=100), **kwargs)
+
+
+def test_centre_of_pressure_follows_the_footprint_orientation():
+    # A slick on a smooth road carries G itself: the rolling CoP is the footprint's, ahead for cop_shift > 0.
+    tread = load_pattern("slick", element_mm=2)
+    footprint = parametric_footprint(0.14, 0.15, tread.dx, tread.dy, cop_shift=0.03, lateral="crowned", lateral_strength=0.2)
+    road = smooth_road(tread.circumferential_length + 0.2, 0.15, tread.dx, element_width=tread.dy)
+    run = simulate_rolling(tread, footprint, road, 4000.0, 20.0, options=RollingOptions(upper_frequency=100))
+    np.testing.assert_allclose(run.result.cop_x, footprint.cop_x, rtol=1e-9)
+    assert footprint.cop_x == pytest.approx(0.03 * 0.14, rel=0.01) and run.result.cop_x.min() > 0
+    assert run.result.zone_force["leading"].mean() > run.result.zone_force["trailing"].mean()
