@@ -173,7 +173,7 @@ def label_grooves(contact, pixel_size, level_codes=None, periodic=True):
         return GrooveRegions(labels=labels, regions=(), pixel_size=tuple(pixel_size))
     labels, count = _relabel_in_raster_order(labels, count, codes, periodic)
     return GrooveRegions(
-        labels=labels, regions=_describe(labels, count, groove, pixel_size), pixel_size=tuple(pixel_size)
+        labels=labels, regions=_describe(labels, count, groove, pixel_size, periodic), pixel_size=tuple(pixel_size)
     )
 
 
@@ -228,7 +228,7 @@ def _ridge(distance):
     return ridge
 
 
-def _ridge_widths(groove, pixel_size):
+def _ridge_widths(groove, pixel_size, periodic=True):
     """Distance to contact, the ridge, and the local groove width at each ridge pixel.
 
     At a ridge pixel p with nearest contact pixel q, the step from p away from
@@ -238,8 +238,17 @@ def _ridge_widths(groove, pixel_size):
     from scipy import ndimage
 
     dx, dy = pixel_size
+    rows = groove.shape[0]
+    # The band is periodic along the rows: measure on it wrapped by enough rows that a wall
+    # across the seam is seen. Without the wrap, distances can only be longer, so twice the
+    # largest of them (plus a pixel) bounds the reach of the width measurement.
+    pad = 0
+    if periodic:
+        unwrapped = ndimage.distance_transform_edt(groove, sampling=(dx, dy))
+        pad = min(rows, int(math.ceil((2 * unwrapped.max() + 2 * dx) / dx)) + 1)
+    wrapped = np.concatenate([groove[rows - pad :], groove, groove[:pad]])
     distance, (near_r, near_c) = ndimage.distance_transform_edt(
-        groove, sampling=(dx, dy), return_indices=True
+        wrapped, sampling=(dx, dy), return_indices=True
     )
     ridge = _ridge(distance)
     r, c = np.nonzero(ridge)
@@ -248,8 +257,8 @@ def _ridge_widths(groove, pixel_size):
     norm = np.hypot(vr, vc)
     step_r = np.rint(vr / norm).astype(np.int64)
     step_c = np.rint(vc / norm).astype(np.int64)
-    nr = np.clip(r + step_r, 0, groove.shape[0] - 1)
-    nc = np.clip(c + step_c, 0, groove.shape[1] - 1)
+    nr = np.clip(r + step_r, 0, wrapped.shape[0] - 1)
+    nc = np.clip(c + step_c, 0, wrapped.shape[1] - 1)
     far_r, far_c = near_r[nr, nc], near_c[nr, nc]
     span_r, span_c = (far_r - qr) * dx, (far_c - qc) * dy
     span = np.hypot(span_r, span_c)
@@ -259,17 +268,17 @@ def _ridge_widths(groove, pixel_size):
     # at the image edge (or where both land on one side) fall back to 2·d − 1 pixel
     fallback = ~(width > 0)
     width[fallback] = 2 * distance[r, c][fallback] - np.sqrt(dx * dy)
-    widths = np.full(groove.shape, np.nan)
+    widths = np.full(wrapped.shape, np.nan)
     widths[r, c] = width
-    return distance, widths
+    return distance[pad : pad + rows], widths[pad : pad + rows]
 
 
-def _describe(labels, count, groove, pixel_size):
+def _describe(labels, count, groove, pixel_size, periodic=True):
     """Area, bbox, centroid, deepest point and width of each region."""
     from scipy import ndimage
 
     dx, dy = pixel_size
-    distance, ridge_width = _ridge_widths(groove, pixel_size)
+    distance, ridge_width = _ridge_widths(groove, pixel_size, periodic)
     pixel = math.sqrt(dx * dy)
     regions = []
     for index, sl in enumerate(ndimage.find_objects(labels), start=1):

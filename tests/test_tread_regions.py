@@ -229,3 +229,14 @@ def test_regions_partition_the_grooves(seed, fill, periodic):
     for r in found.regions:
         row, col = int(r.point_m[0] // 0.5e-3), int(r.point_m[1] // 0.25e-3)
         assert found.labels[row, col] == r.id
+
+
+@pytest.mark.parametrize("shift", [0, 40, 95, 100, 105, 160])
+def test_groove_width_is_the_same_across_the_band_seam(shift):
+    # A 4 mm lateral groove (40 px at 0.1 mm) in a 20 mm band: rolled so that it straddles the seam.
+    contact = np.ones((200, 120), dtype=bool)
+    contact[80:120, 20:100] = False
+    rolled = np.roll(contact, shift, axis=0)
+    regions = label_grooves(rolled, (1e-4, 1e-4)).regions
+    assert len(regions) == 1
+    assert regions[0].width_m == pytest.approx(4e-3, rel=0.03)
