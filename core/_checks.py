@@ -27,10 +27,33 @@ def positive_scalar(name, value, unit=""):
         number = float(value)
     except (TypeError, ValueError):
         raise TreadexError(f"{name}: expected a number, got {describe(value)}") from None
-    if not math.isfinite(number) or number <= 0:
-        suffix = f" {unit}" if unit else ""
+    suffix = f" {unit}" if unit else ""
+    if math.isinf(number):
+        raise TreadexError(f"{name}: must be finite, got {number!r}{suffix} (a value beyond the float range)")
+    if not number > 0:
         raise TreadexError(f"{name}: must be > 0, got {number!r}{suffix}")
     return number
+
+
+def finite_result(value, message):
+    """``value`` if every element is finite, else TreadexError(``message``): inputs beyond the float range."""
+    if not np.all(np.isfinite(value)):
+        raise TreadexError(message)
+    return value
+
+
+#: Largest element grid a model builds (rows × columns); guards memory against huge inputs.
+MAX_GRID_ELEMENTS = 50_000_000
+
+
+def grid_size(name, rows, cols=1):
+    """Raise unless a ``rows`` × ``cols`` grid is finite and at most :data:`MAX_GRID_ELEMENTS`."""
+    total = float(rows) * float(cols)
+    if not math.isfinite(total) or total > MAX_GRID_ELEMENTS:
+        raise TreadexError(
+            f"{name}: {rows:.6g} x {cols:.6g} elements exceed the limit of {MAX_GRID_ELEMENTS:,} "
+            "(coarsen the element size or shorten the extent)"
+        )
 
 
 def in_range(name, array, low, high):

@@ -84,7 +84,11 @@ def average_pressure(load, area, G, T, R=None, IT=None):
             "sum(G*T): is 0, no load-bearing tread in the patch (every element has G = 0 or T = 0)"
         )
     texture = 0.0 if R is None else float(np.sum(R * IT))
-    p_avg = (load / area - texture) / bearing
+    p_avg = _checks.finite_result(
+        (load / area - texture) / bearing,
+        f"P_avg: overflows (load/area = {load / area:.6g} Pa over sum(G*T) = {bearing:.6g}): "
+        "the inputs reach beyond the float range",
+    )
     if p_avg < 0:
         excess = texture * area - load
         raise TreadexError(

@@ -488,6 +488,7 @@ def parametric_footprint(
         raise TreadexError(f"width: {width * 1e3:g} mm is narrower than one element ({dy * 1e3:g} mm)")
 
     longest = length * max(1.0, shoulder_ratio)
+    _checks.grid_size("footprint", longest / dx, width / dy)
     n_rows = int(np.ceil(longest / dx - 1e-9))
     n_cols = int(np.ceil(width / dy - 1e-9))
     fraction, even, odd = _element_moments(

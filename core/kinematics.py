@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _checks
 from ._checks import positive_scalar
 from .errors import TreadexError, TreadexWarning
 from .tread_dynamics import frequency_resolution, nyquist_frequency
@@ -122,6 +123,7 @@ def rolling_kinematics(
     (name, value), = given.items()
     value = positive_scalar(name, value)
     run_distance = {"revolutions": value * circumference, "distance": value, "duration": value * speed}[name]
+    _checks.grid_size(f"{name} (steps x patch rows)", run_distance / dx, patch_rows)
     steps = int(round(run_distance / dx))
     if steps < patch_rows:
         raise TreadexError(

@@ -57,6 +57,9 @@ def read_pressure_image(path, invert=False):
     """
     import imageio.v3 as iio
 
+    from .tread_image import check_pixel_limit, image_shape
+
+    check_pixel_limit(image_shape(path), source=str(path))  # before decoding: decompression bombs
     try:
         image = np.asarray(iio.imread(path))
     except (OSError, ValueError, RuntimeError) as exc:
@@ -117,6 +120,7 @@ def footprint_from_map(values, length, width, element_size, element_width=None, 
         raise TreadexError(
             f"map: {length * 1e3:g} x {width * 1e3:g} mm is smaller than one element ({dx * 1e3:g} x {dy * 1e3:g} mm)"
         )
+    _checks.grid_size("footprint", length / dx, width / dy)
     rows, cols = int(np.ceil(length / dx - 1e-9)), int(np.ceil(width / dy - 1e-9))
     source_dx, source_dy = length / values.shape[0], width / values.shape[1]
     offset = (centred_offset(length, rows * dx), centred_offset(width, cols * dy))

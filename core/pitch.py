@@ -28,6 +28,8 @@ from .units import INCH, MILLIMETRE
 
 #: Default length ratio of each pitch letter [-].
 PITCH_RATIOS = {"S": 0.8, "M": 1.0, "L": 1.2}
+#: Most pitches a circumference may hold (real tires have 40-90).
+MAX_PITCHES = 10_000
 
 _TIRE_SIZE = re.compile(r"^\s*(?:P|LT)?\s*(\d{3})\s*/\s*(\d{2,3})\s*Z?R\s*(\d{2}(?:\.\d)?)\s*$", re.I)
 
@@ -190,6 +192,11 @@ def plan_pitches(source_pitches, pixel_dx, sequence=None, circumference=None, ra
     if sequence is None:
         letters = "".join(p.letter for p in source_pitches)
         repeat = 1 if circumference is None else max(1, round(circumference / image_length))
+        if repeat * len(letters) > MAX_PITCHES:
+            raise TreadexError(
+                f"circumference: {circumference * 1e3:.6g} mm holds {repeat * len(letters)} image pitches, "
+                f"more than {MAX_PITCHES}"
+            )
         sequence = letters * repeat
     letters = parse_pitch_sequence(sequence, table)
     if circumference is None:

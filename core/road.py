@@ -111,6 +111,7 @@ def _grid(length, width, element_size, element_width):
     width = _checks.positive_scalar("width", width, "m")
     dx = _checks.positive_scalar("element_size", element_size, "m")
     dy = dx if element_width is None else _checks.positive_scalar("element_width", element_width, "m")
+    _checks.grid_size("road", length / dx, width / dy)
     rows, cols = int(math.ceil(length / dx - 1e-9)), int(math.ceil(width / dy - 1e-9))
     if length < dx or width < dy:
         raise TreadexError(

@@ -6,7 +6,7 @@ band and the road (see :mod:`core.kinematics`). Eq. 8 gives
     P_avg(k) = (F_t/A − Σ R·IT) / Σ G·T
 
 and every output is a weighted sum over the patch of the two moving fields
-``T`` and ``Q = R·IT`` (R acts only inside the patch outline C):
+``T`` and ``Q = R·IT`` (R acts on the share C of each element inside the outline):
 
     S_W[U](k) = Σ_i Σ_j W[i, j] · U[k − i + n − 1, j]
 
@@ -41,12 +41,53 @@ class RollingInput:
     zones: dict = field(default_factory=dict)  #: name → (n, m) bool mask
     probes: tuple = ()  #: (row, column) elements of the patch
     start_row: int = 0  #: tread row at the leading edge at step 0
-    contact: np.ndarray = None  #: patch outline (n, m) bool; R acts only inside; default G > 0
+    contact: np.ndarray = None  #: share of each element inside the outline, (n, m) in [0, 1]; weights R; default G > 0
 
-    @property
-    def contact_mask(self):
-        """Elements inside the outline, where road texture presses [bool]."""
-        return np.asarray(self.G) > 0 if self.contact is None else np.asarray(self.contact, bool)
+    def __post_init__(self):
+        G = _checks.as_finite_array("G", self.G)
+        if G.ndim != 2:
+            raise TreadexError(f"G: must be a 2-D patch, got shape {G.shape}")
+        _checks.non_negative("G", G)
+        n, m = G.shape
+        arrays = {"G": G}
+        for name in ("T_band", "IT_band", "R_road"):
+            array = _checks.as_finite_array(name, getattr(self, name))
+            if array.ndim != 2 or array.shape[1] != m:
+                raise TreadexError(f"{name}: must have {m} columns like the patch, got shape {array.shape}")
+            arrays[name] = array
+        _checks.same_shape(T_band=arrays["T_band"], IT_band=arrays["IT_band"])
+        _checks.in_range("T_band", arrays["T_band"], 0.0, 1.0)
+        _checks.binary("IT_band", arrays["IT_band"])
+        _checks.non_negative("R_road", arrays["R_road"])
+        contact = (G > 0).astype(float) if self.contact is None else _checks.as_finite_array("contact", self.contact)
+        if contact.shape != (n, m):
+            raise TreadexError(f"contact: shape {contact.shape} differs from the patch {(n, m)}")
+        _checks.in_range("contact", contact, 0.0, 1.0)
+        arrays["contact"] = contact
+        zones = {}
+        for name, mask in dict(self.zones).items():
+            if np.shape(mask) != (n, m):
+                raise TreadexError(f"zone {name!r}: mask shape {np.shape(mask)} differs from the patch {(n, m)}")
+            zones[str(name)] = np.asarray(mask, bool)
+        probes = []
+        for probe in self.probes:
+            try:
+                i, j = (int(v) for v in probe)
+            except (TypeError, ValueError):
+                raise TreadexError(f"probe: expected (row, column), got {probe!r}") from None
+            if not (0 <= i < n and 0 <= j < m):
+                raise TreadexError(f"probe {(i, j)}: outside the patch of {n} × {m} elements")
+            probes.append((i, j))
+        if isinstance(self.start_row, bool) or int(self.start_row) != self.start_row:
+            raise TreadexError(f"start_row: must be an integer, got {self.start_row!r}")
+        for name, value in arrays.items():
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "zones", zones)
+        object.__setattr__(self, "probes", tuple(probes))
+        object.__setattr__(self, "start_row", int(self.start_row))
+        object.__setattr__(self, "load", _checks.positive_scalar("load", self.load, "N"))
+        object.__setattr__(self, "dx", _checks.positive_scalar("dx", self.dx, "m"))
+        object.__setattr__(self, "dy", _checks.positive_scalar("dy", self.dy, "m"))
 
     @property
     def area(self):
@@ -84,20 +125,8 @@ def _correlate(weights, field_spectrum, length, steps):
 
 
 def validate_rolling_input(setup, kinematics):
-    """Check shapes, ranges and lengths; raise TreadexError naming what is wrong."""
-    G = _checks.as_finite_array("G", setup.G)
-    if G.ndim != 2:
-        raise TreadexError(f"G: must be a 2-D patch, got shape {G.shape}")
-    n, m = G.shape
-    _checks.non_negative("G", G)
-    for name in ("T_band", "IT_band", "R_road"):
-        array = _checks.as_finite_array(name, getattr(setup, name))
-        if array.ndim != 2 or array.shape[1] != m:
-            raise TreadexError(f"{name}: must have {m} columns like the patch, got shape {array.shape}")
-    _checks.same_shape(T_band=setup.T_band, IT_band=setup.IT_band)
-    _checks.in_range("T_band", setup.T_band, 0.0, 1.0)
-    _checks.binary("IT_band", setup.IT_band)
-    _checks.non_negative("R_road", setup.R_road)
+    """Check that the run fits the inputs (road length, patch rows, grid); raise TreadexError."""
+    n = setup.G.shape[0]
     if setup.R_road.shape[0] < kinematics.road_rows_needed:
         raise TreadexError(
             f"road: {setup.R_road.shape[0]} rows ({setup.R_road.shape[0] * setup.dx:.6g} m) is shorter than "
@@ -107,16 +136,6 @@ def validate_rolling_input(setup, kinematics):
         raise TreadexError(f"kinematics: patch_rows {kinematics.patch_rows} differs from G rows {n}")
     if abs(kinematics.element_length - setup.dx) > 1e-12 * setup.dx:
         raise TreadexError(f"kinematics: element_length {kinematics.element_length} m differs from dx {setup.dx} m")
-    if np.shape(setup.contact_mask) != (n, m):
-        raise TreadexError(f"contact: mask shape {np.shape(setup.contact_mask)} differs from the patch {(n, m)}")
-    for name, mask in setup.zones.items():
-        if np.shape(mask) != (n, m):
-            raise TreadexError(f"zone {name!r}: mask shape {np.shape(mask)} differs from the patch {(n, m)}")
-    for probe in setup.probes:
-        i, j = probe
-        if not (0 <= i < n and 0 <= j < m):
-            raise TreadexError(f"probe {tuple(probe)}: outside the patch of {n} × {m} elements")
-    _checks.positive_scalar("load", setup.load, "N")
 
 
 def roll(setup, kinematics):
@@ -154,7 +173,7 @@ def roll(setup, kinematics):
     masks = [np.asarray(mask, float) for mask in setup.zones.values()]
     base = [ones, X, Y, *masks]
     on_T = _correlate([w * G for w in base], T_spectrum, length, K)
-    inside = setup.contact_mask.astype(float)
+    inside = setup.contact
     on_Q = _correlate([w * inside for w in base], Q_spectrum, length, K)
 
     bearing, texture = on_T[0], on_Q[0]

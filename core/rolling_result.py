@@ -40,8 +40,14 @@ class RollingResult:
 
     @property
     def equilibrium_error(self):
-        """max_t |Σ P·A − F_t| / F_t [-]."""
-        return float(np.max(np.abs(self.total_force - self.setup.load)) / self.setup.load)
+        """max |Σ P·A − F_t| / F_t over 65 frames spread over the run [-].
+
+        The frames are rebuilt by direct slicing (:meth:`frames`), independently of
+        the FFT sums that gave P_avg, so this checks Eq. 5 rather than restating it.
+        """
+        steps = np.unique(np.linspace(0, self.kinematics.steps - 1, 65).round().astype(int))
+        totals = np.array([self.frame(k).sum() for k in steps]) * self.setup.area
+        return float(np.max(np.abs(totals - self.setup.load)) / self.setup.load)
 
     def _check_step(self, step):
         if isinstance(step, bool) or int(step) != step or not 0 <= step < self.kinematics.steps:
@@ -65,7 +71,7 @@ class RollingResult:
         k = np.arange(start, stop)[:, None]
         material = k - np.arange(n)[None, :] + n - 1  # (steps, n)
         rows = tread_rows[material]
-        return s.G * s.T_band[rows] * self.p_avg[start:stop, None, None] + s.contact_mask * s.R_road[material] * s.IT_band[rows]
+        return s.G * s.T_band[rows] * self.p_avg[start:stop, None, None] + s.contact * s.R_road[material] * s.IT_band[rows]
 
     def to_dataframe(self):
         """One row per step: time, P_avg, total force, CoP, moments, zones and probes (SI)."""

@@ -6,12 +6,13 @@ road heights into the texture pressure R (Winkler bedding, one reference level
 h_ref for the whole run), builds the standard zones, and calls :func:`core.rolling.roll`.
 """
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import _checks
-from .errors import TreadexError
+from .errors import TreadexError, TreadexWarning
 from .kinematics import rolling_kinematics
 from .road_pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
 from .rolling import RollingInput, roll
@@ -71,6 +72,7 @@ class RollingRun:
     stiffness: float  #: bedding stiffness used [Pa/m]
     reference_height: float  #: h_ref used [m]
     lateral_offset: int  #: tread columns left of the patch (centring) [-]
+    warnings: tuple = ()  #: what the run warned about (Nyquist, quasi-static limit)
 
     @property
     def kinematics(self):
@@ -183,9 +185,14 @@ def simulate_rolling(
         revolutions = 1.0
     _same_grid(tread, footprint, road)
     n, m = footprint.shape
-    kinematics = rolling_kinematics(
-        speed, footprint.dx, tread.circumferential_length, n, revolutions, distance, duration, options.upper_frequency
-    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", TreadexWarning)
+        kinematics = rolling_kinematics(
+            speed, footprint.dx, tread.circumferential_length, n, revolutions, distance, duration, options.upper_frequency
+        )
+        check_quasi_static(options.upper_frequency, compound.natural_frequency)
+    for warning in caught:
+        warnings.warn(warning.message, TreadexWarning, stacklevel=2)
     offset, tread_cols = _centred_columns(tread.shape[1], m, "tread band", tread.dy)
     _, road_cols = _centred_columns(road.shape[1], m, "road", road.dy)
     rows = kinematics.road_rows_needed
@@ -203,7 +210,7 @@ def simulate_rolling(
     setup = RollingInput(
         G=footprint.G, T_band=T_band, IT_band=IT_band, R_road=R_road, load=load, dx=footprint.dx, dy=footprint.dy,
         zones=standard_zones(footprint, IT_band, options), probes=tuple(tuple(p) for p in options.probes),
-        start_row=options.start_row, contact=footprint.mask,
+        start_row=options.start_row, contact=footprint.fraction,
     )
     try:
         result = roll(setup, kinematics)
@@ -213,5 +220,5 @@ def simulate_rolling(
         raise TreadexError(f"{exc} (k = {k / 1e9:.4g} N/mm³, h_ref percentile {options.reference_percentile:g})") from None
     return RollingRun(
         result=result, tread=tread, footprint=footprint, road=road, compound=compound, stiffness=k,
-        reference_height=h_ref, lateral_offset=offset,
+        reference_height=h_ref, lateral_offset=offset, warnings=tuple(str(w.message) for w in caught),
     )

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _checks
 from ._checks import positive_scalar
 from .errors import TreadexError
 from .units import STANDARD_GRAVITY
@@ -21,6 +22,13 @@ from .units import STANDARD_GRAVITY
 ELEMENTS_PER_WAVELENGTH = 16
 #: Time steps per wavelength: two per element [1]_.
 STEPS_PER_WAVELENGTH = 32
+
+
+def _finite(speed, modulus, density, density_name):
+    """The wave speed, or TreadexError naming the inputs when it overflows."""
+    return _checks.finite_result(
+        speed, f"{density_name}: {density!r} with modulus {modulus!r} Pa gives an infinite wave speed (too small)"
+    )
 
 
 def wave_speed(modulus, weight_density, gravity=STANDARD_GRAVITY):
@@ -53,7 +61,9 @@ def wave_speed(modulus, weight_density, gravity=STANDARD_GRAVITY):
     modulus = positive_scalar("modulus", modulus, "Pa")
     weight_density = positive_scalar("weight_density", weight_density, "N/m^3")
     gravity = positive_scalar("gravity", gravity, "m/s^2")
-    return float(np.sqrt(modulus * gravity / weight_density))
+    with np.errstate(over="ignore"):  # an overflow is refused by _finite
+        speed = np.sqrt(modulus * gravity / weight_density)
+    return float(_finite(speed, modulus, weight_density, "weight_density"))
 
 
 def wave_speed_from_density(modulus, density):
@@ -73,7 +83,9 @@ def wave_speed_from_density(modulus, density):
     """
     modulus = positive_scalar("modulus", modulus, "Pa")
     density = positive_scalar("density", density, "kg/m^3")
-    return float(np.sqrt(modulus / density))
+    with np.errstate(over="ignore"):  # an overflow is refused by _finite
+        speed = np.sqrt(modulus / density)
+    return float(_finite(speed, modulus, density, "density"))
 
 
 def wavelength(wave_speed, frequency):
@@ -134,7 +146,7 @@ def element_size(wavelength):
 
 
 def _step_count(steps):
-    if isinstance(steps, bool) or int(steps) != steps or steps < 2:
+    if isinstance(steps, bool) or not np.isfinite(steps) or int(steps) != steps or steps < 2:
         raise TreadexError(f"steps: must be an integer >= 2, got {steps!r}")
     return int(steps)
 
@@ -218,10 +230,15 @@ def rod_natural_frequencies(wave_speed, tread_height, modes=3):
     """
     wave_speed = positive_scalar("wave_speed", wave_speed, "m/s")
     tread_height = positive_scalar("tread_height", tread_height, "m")
-    if isinstance(modes, bool) or int(modes) != modes or modes < 1:
-        raise TreadexError(f"modes: must be an integer >= 1, got {modes!r}")
+    if isinstance(modes, bool) or not np.isfinite(modes) or int(modes) != modes or not 1 <= modes <= 1000:
+        raise TreadexError(f"modes: must be an integer in [1, 1000], got {modes!r}")
     n = np.arange(1, int(modes) + 1)
-    return (2 * n - 1) * wave_speed / (4 * tread_height)
+    with np.errstate(over="ignore"):  # an overflow is refused just below
+        frequencies = (2 * n - 1) * wave_speed / (4 * tread_height)
+    return _checks.finite_result(
+        frequencies,
+        f"tread_height: {tread_height!r} m gives infinite natural frequencies (too small)",
+    )
 
 
 @dataclass(frozen=True)

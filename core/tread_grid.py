@@ -43,7 +43,9 @@ def element_count(extent, size, name="element size"):
         raise TreadexError(
             f"{name}: {size * 1e3:g} mm is larger than the image ({extent * 1e3:g} mm)"
         )
-    return max(1, int(round(extent / size)))
+    count = extent / size
+    _checks.grid_size(name, count)
+    return max(1, int(round(count)))
 
 
 def axis_weights(n_pixels, n_elements):

@@ -157,19 +157,27 @@ class TreadPattern:
             raise TreadexError(f"tread pattern: file not found: {path}") from None
         except (OSError, ValueError, KeyError) as exc:
             raise TreadexError(f"tread pattern: {path} is not a treadex .npz: {exc}") from None
-        if meta.get("format") != NPZ_FORMAT:
-            raise TreadexError(f"tread pattern: {path} has format {meta.get('format')!r}, expected {NPZ_FORMAT!r}")
-        return cls(
-            T=T,
-            IT=IT,
-            dx=meta["dx"],
-            dy=meta["dy"],
-            name=meta.get("name", ""),
-            source=meta.get("source", ""),
-            annotations=tuple(meta.get("annotations", ())),
-            pitch_lengths=tuple(meta.get("pitch_lengths", ())),
-            pitch_sequence=meta.get("pitch_sequence", ""),
-        )
+        if not isinstance(meta, dict) or meta.get("format") != NPZ_FORMAT:
+            found = meta.get("format") if isinstance(meta, dict) else type(meta).__name__
+            raise TreadexError(f"tread pattern: {path} has format {found!r}, expected {NPZ_FORMAT!r}")
+        try:
+            return cls(
+                T=T,
+                IT=IT,
+                dx=meta["dx"],
+                dy=meta["dy"],
+                name=str(meta.get("name", "")),
+                source=str(meta.get("source", "")),
+                annotations=tuple(meta.get("annotations", ())),
+                pitch_lengths=tuple(float(v) for v in meta.get("pitch_lengths", ())),
+                pitch_sequence=str(meta.get("pitch_sequence", "")),
+            )
+        except KeyError as exc:
+            raise TreadexError(f"tread pattern: {path} lacks the metadata field {exc}") from None
+        except (TypeError, ValueError) as exc:
+            if isinstance(exc, TreadexError):
+                raise
+            raise TreadexError(f"tread pattern: {path} has malformed metadata ({exc})") from None
 
     def to_frame(self):
         """Long table: one row per element with row, col, x [m], y [m], T, IT.

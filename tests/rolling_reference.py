@@ -33,7 +33,7 @@ def roll_reference(setup, kinematics):
         road_rows = k - np.arange(n) + n - 1
         T = setup.T_band[tread_rows]
         IT = setup.IT_band[tread_rows]
-        R = setup.R_road[road_rows] * setup.contact_mask  # texture presses only inside the outline
+        R = setup.R_road[road_rows] * setup.contact  # texture presses on the element share inside the outline
         result = solve_excitation(setup.load, setup.area, G, T, R, IT)
         force = result.force
         out["p_avg"][k] = result.p_avg

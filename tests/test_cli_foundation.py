@@ -154,3 +154,20 @@ def test_bad_tables_exit_2_with_one_line(tmp_path, csv, message):
     assert message in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["wave-speed", "--modulus", "520", "--density", "1e-320", "--units", "us"], "gives an infinite wave speed"),
+        (["wave-speed", "--modulus", "520", "--density", "1", "--tread-height", "1e-320"], "infinite natural frequencies"),
+        (["wave-speed", "--modulus", "1e308", "--weight-density", "1e-308", "--units", "us"], "modulus: must be finite"),
+        (["footprint", "--length-mm", "150", "--width-mm", "160", "--element-mm", "1e-4"], "exceed the limit"),
+        (["road", "--kind", "random", "--length-m", "1e9"], "exceed the limit"),
+    ],
+)
+def test_extreme_values_exit_2_with_one_line(args, message):
+    done = treadex(*args)
+    assert done.returncode == 2, done.stdout
+    assert message in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr

@@ -32,6 +32,9 @@ def test_roll_json_has_the_documented_keys():
     assert out["dominant_frequency_hz"] == pytest.approx(out["pitch_frequency_hz"], rel=1e-9)  # smooth road
     assert out["max_equilibrium_error"] < 1e-9
     assert out["tread_natural_frequency_hz"] == pytest.approx(1833, abs=1.5)
+    # the default band of interest (2,500 Hz, the paper's) lies above the tread natural frequency
+    assert any("above the tread natural frequency" in w for w in out["warnings"])
+    assert "treadex roll: warning: upper frequency 2500 Hz" in done.stderr
 
 
 def test_roll_us_units_and_exports(tmp_path):
@@ -71,6 +74,8 @@ def test_roll_from_saved_tread_and_csv_histories(tmp_path):
         (["--speed-kmh", "80", "--window-ms", "5,1", "--force-field", "f.nc"], "window-ms: 5,1 must lie inside the run"),
         (["--speed-kmh", "80", "--probe", "999,0"], "probe (999, 0): outside the patch"),
         (["--speed-kmh", "80", "--probe", "a,b"], "argument --probe: expected ROW,COL"),
+        (["--speed-kmh", "80", "--window-ms", "nan,1", "--force-field", "f.npz"], "window-ms: START and STOP must be finite"),
+        (["--speed-kmh", "80", "--out", "r.xyz"], "out: unknown format of 'r.xyz' (use .nc or .csv)"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(tmp_path, args, message):

@@ -111,3 +111,8 @@ def test_negative_average_pressure_says_by_how_much():
 
 def test_error_is_a_value_error():
     assert issubclass(TreadexError, ValueError)
+
+
+def test_overflowing_average_pressure_is_refused():
+    with pytest.raises(TreadexError, match=r"P_avg: overflows \(load/area = 1 Pa over sum\(G\*T\) = 1e-310\)"):
+        ex.solve_excitation(1.0, 1.0, [1e-310], [1.0])

@@ -39,18 +39,19 @@ def rolling_cases(draw):
     seed = draw(st.integers(0, 2**32 - 1))
     rng = np.random.default_rng(seed)
     T = rng.choice([0.0, 0.6, 0.95, 1.0], size=(n_c, m))
-    T[0, :] = 1.0  # at least some tread in every patch window is not guaranteed; G floor keeps ΣG·T > 0
-    T = np.maximum(T, 0.6)
+    T[:, 0] = 1.0  # a land column, so every patch window bears load (ΣG·T > 0)
     IT = (T == 1.0).astype(float)
     G = 0.2 + rng.random((n, m))
     G[rng.random((n, m)) < 0.25] = 0.0  # outside the outline: no texture pressure either
     G[n // 2] = 1.0
+    contact = np.where(G > 0, rng.choice([0.3, 1.0], size=(n, m)), 0.0)  # partial edge elements
     steps = draw(st.integers(n, 3 * n_c))
     R = 50.0 * rng.random((steps + n - 1 + draw(st.integers(0, 5)), m))
     probes = tuple((int(rng.integers(0, n)), int(rng.integers(0, m))) for _ in range(3))
     setup = RollingInput(
         G=G, T_band=T, IT_band=IT, R_road=R, load=1.0, dx=DX, dy=2e-3,
         zones=standard_zones(G, 1, min(2, m)), probes=probes, start_row=draw(st.integers(0, n_c - 1)),
+        contact=contact,
     )
     return setup, rolling_kinematics(10.0, DX, n_c * DX, n, distance=steps * DX, upper_frequency=1.0)
 
@@ -226,3 +227,27 @@ def test_frames_exports_and_tables(tmp_path):
         result.export_force_field(tmp_path / "f.txt")
     with pytest.raises(TreadexError, match=r"step: must be an integer in \[0, 29\], got 30"):
         result.frame(30)
+
+
+def test_kinematics_pair_a_tread_row_with_one_road_spot():
+    # Independent of the oracle's indexing: a single textured road row and a single marked tread
+    # row must enter at the leading edge together and travel back one row per step, paired.
+    n, m, n_c = 8, 3, 40
+    G = np.ones((n, m))
+    T = np.ones((n_c, m))
+    IT = np.ones((n_c, m))
+    IT[12] = 0.0  # tread row 12 cannot take texture pressure
+    R = np.zeros((60, m))
+    R[12 + n - 1] = 1e4  # the road spot that tread row 12 meets
+    kin = rolling_kinematics(10.0, DX, n_c * DX, n, distance=30 * DX, upper_frequency=1.0)
+    result = roll(RollingInput(G, T, IT, R, 10.0, DX, DX), kin)
+    for k in range(kin.steps):
+        frame = result.frame(k)
+        excess = frame - frame.min()
+        assert np.allclose(excess, 0.0, atol=1e-6)  # the bump always lands on the row that ignores it
+    IT2 = np.ones((n_c, m))
+    result = roll(RollingInput(G, T, IT2, R, 10.0, DX, DX), kin)
+    for k in range(kin.steps):
+        rows = np.flatnonzero(result.frame(k).max(axis=1) > result.frame(k).min() + 1.0)
+        expected = [k - 12] if 0 <= k - 12 < n else []  # enters at row 0 (leading edge) at step 12
+        assert rows.tolist() == expected

@@ -78,7 +78,11 @@ def test_resolution_and_nyquist():
         (lambda: td.wavelength(55.9, 0.0), r"frequency: must be > 0, got 0\.0 Hz"),
         (lambda: td.frequency_resolution(1e-3, 1.5), r"steps: must be an integer >= 2, got 1\.5"),
         (lambda: td.rod_natural_frequencies(55.9, -0.01), r"tread_height: must be > 0"),
-        (lambda: td.rod_natural_frequencies(55.9, 0.01, modes=0), r"modes: must be an integer >= 1"),
+        (lambda: td.rod_natural_frequencies(55.9, 0.01, modes=0), r"modes: must be an integer in \[1, 1000\], got 0"),
+        (lambda: td.rod_natural_frequencies(55.9, 0.01, modes=10**8), r"modes: must be an integer in \[1, 1000\]"),
+        (lambda: td.rod_natural_frequencies(55.9, 1e-320), r"tread_height: 1e-320 m gives infinite natural frequencies"),
+        (lambda: td.wave_speed_from_density(520.0, 1e-320), r"density: 1e-320 with modulus 520.0 Pa gives an infinite wave speed"),
+        (lambda: td.discretise(55.9, steps=float("nan")), r"steps: must be an integer >= 2, got nan"),
         (lambda: td.wave_speed("soft", 1.0), r"modulus: expected a number, got 'soft'"),
     ],
 )

@@ -44,6 +44,11 @@ def main(argv=None):
         print(f"treadex {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:  # unreadable or unwritable files are bad input too
-        name = exc.filename if exc.filename is not None else ""
-        print(f"treadex {args.command}: error: {name}: {exc.strerror or exc}", file=sys.stderr)
+        where = f"{exc.filename}: " if exc.filename is not None else ""
+        detail = exc.strerror or str(exc).splitlines()[0]
+        print(f"treadex {args.command}: error: {where}{detail}", file=sys.stderr)
+        return 2
+    except (OverflowError, MemoryError) as exc:  # a finite input so large the arithmetic cannot hold it
+        detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(f"treadex {args.command}: error: an input is too large to compute with ({detail})", file=sys.stderr)
         return 2

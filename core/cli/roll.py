@@ -1,6 +1,7 @@
 """``treadex roll``: roll a tread over a road through a footprint (Eq. 7-8 at every step)."""
 
 import argparse
+import math
 import sys
 import warnings
 
@@ -44,6 +45,8 @@ def _window(text, kinematics):
         start, stop = (float(v) * 1e-3 for v in text.split(","))
     except ValueError:
         raise TreadexError(f"window-ms: expected START,STOP in ms, got {text!r}") from None
+    if not (math.isfinite(start) and math.isfinite(stop)):
+        raise TreadexError(f"window-ms: START and STOP must be finite, got {text!r}")
     first, last = int(round(start / kinematics.time_step)), int(round(stop / kinematics.time_step))
     if not 0 <= first < last <= kinematics.steps:
         raise TreadexError(
@@ -52,23 +55,29 @@ def _window(text, kinematics):
     return first, last
 
 
+def _check_suffix(name, path, allowed):
+    if path and not path.lower().endswith(allowed):
+        raise TreadexError(f"{name}: unknown format of {path!r} (use {' or '.join(allowed)})")
+
+
 def run(args):
     units = units_of(args)
+    _check_suffix("out", args.out, (".nc", ".csv"))
+    _check_suffix("force-field", args.force_field, (".nc", ".csv", ".npz"))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", TreadexWarning)
         roll = rolling_run_from_args(args)
-    for warning in caught:
-        print(f"treadex roll: warning: {warning.message}", file=sys.stderr)
     result, kin = roll.result, roll.kinematics
+    window = _window(args.window_ms, kin) if args.force_field else None
     if args.out:
         if args.out.lower().endswith(".nc"):
             result.to_xarray().to_netcdf(args.out, engine="h5netcdf")
-        elif args.out.lower().endswith(".csv"):
-            result.to_dataframe().to_csv(args.out)
         else:
-            raise TreadexError(f"out: unknown format of {args.out!r} (use .nc or .csv)")
+            result.to_dataframe().to_csv(args.out)
     if args.force_field:
-        result.export_force_field(args.force_field, *_window(args.window_ms, kin))
+        result.export_force_field(args.force_field, *window)
+    for warning in caught:  # after every check, so bad input still prints one line
+        print(f"treadex roll: warning: {warning.message}", file=sys.stderr)
     force = units.label("force")
     report = {
         "units": units.name,
