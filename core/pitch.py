@@ -28,6 +28,9 @@ from .units import INCH, MILLIMETRE
 
 #: Default length ratio of each pitch letter [-].
 PITCH_RATIOS = {"S": 0.8, "M": 1.0, "L": 1.2}
+#: Allowed stretch of an image pitch to a laid-out pitch [-]: beyond it groove widths, and so
+#: the rib factors measured on the image, would no longer describe the tread.
+STRETCH_RANGE = (0.5, 2.0)
 #: Most pitches a circumference may hold (real tires have 40-90).
 MAX_PITCHES = 10_000
 
@@ -203,8 +206,27 @@ def plan_pitches(source_pitches, pixel_dx, sequence=None, circumference=None, ra
         per_ratio = image_length / sum(table[p.letter] for p in source_pitches)
         circumference = per_ratio * sum(table[c] for c in letters)
     lengths = pitch_lengths(letters, circumference, table)
+    _check_stretch(source_pitches, pixel_dx, letters, lengths)
     return PitchLayout(sequence=letters, lengths_m=tuple(float(v) for v in lengths),
                        circumference_m=float(circumference))
+
+
+def _check_stretch(source_pitches, pixel_dx, letters, lengths):
+    """Refuse layouts that stretch an image pitch beyond :data:`STRETCH_RANGE` (the rib widths would not hold)."""
+    by_letter = {}
+    for pitch in source_pitches:
+        by_letter.setdefault(pitch.letter, []).append((pitch.stop - pitch.start) * pixel_dx)
+    overall = float(np.mean([v for values in by_letter.values() for v in values]))
+    low, high = STRETCH_RANGE
+    for letter, length in zip(letters, lengths):
+        source = float(np.mean(by_letter.get(letter, [overall])))
+        stretch = length / source
+        if not low <= stretch <= high:
+            raise TreadexError(
+                f"pitches: a {letter} pitch of {length * 1e3:.4g} mm stretches the image pitch of "
+                f"{source * 1e3:.4g} mm by {stretch:.3g}x, outside [{low:g}, {high:g}]; give a circumference "
+                "or sequence closer to the image"
+            )
 
 
 def pitch_row_weights(layout, source_pitches, n_source_rows, n_elements):

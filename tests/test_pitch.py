@@ -95,7 +95,7 @@ class TestLayout:
     def test_row_weights_stretch_each_pitch(self):
         # source: one 4-row pitch with rows 1,0,0,0; layout "SL" stretches it to 0.8 and 1.2
         sources = source_pitches_from(None, "M", 4)
-        layout = plan_pitches(sources, 1.0, "SL", 2.0)
+        layout = plan_pitches(sources, 0.25, "SL", 2.0)  # a 1 m image pitch becomes 0.8 m and 1.2 m
         W = pitch_row_weights(layout, sources, 4, 20).toarray()
         assert np.allclose(W.sum(axis=1), 1)
         column = np.array([1.0, 0, 0, 0])
@@ -103,6 +103,14 @@ class TestLayout:
         # each pitch's first quarter (0.2 m of S, 0.3 m of L) is the marked row; 0.1 m per element
         assert stretched[:2].tolist() == pytest.approx([1, 1]) and stretched[2:8].sum() == pytest.approx(0)
         assert stretched[8:11].tolist() == pytest.approx([1, 1, 1]) and stretched[11:].sum() == pytest.approx(0)
+
+    def test_a_pitch_stretched_beyond_range_is_refused(self):
+        sources = source_pitches_from(None, "M", 50)  # one 50 mm image pitch at 1 mm pixels
+        plan_pitches(sources, 1e-3, "SML", 0.15)  # 40 / 50 / 60 mm: fine
+        with pytest.raises(TreadexError, match=r"pitches: a M pitch of 1 mm stretches the image pitch of 50 mm by 0.02x"):
+            plan_pitches(sources, 1e-3, None, 0.001)
+        with pytest.raises(TreadexError, match=r"by 2.\d+x, outside \[0.5, 2\]"):
+            plan_pitches(sources, 1e-3, "SML", 0.4)
 
     def test_letters_pick_matching_source_pitch(self):
         sources = source_pitches_from([1, 1], "SL", 2)  # row 0 is the S pitch, row 1 the L pitch

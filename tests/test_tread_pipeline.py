@@ -172,10 +172,10 @@ class TestConservation:
 
     def test_pitch_sequence_lengths_sum_to_circumference(self):
         result = analyse_tread_image(
-            image_to_grey(ribs_image()), width_mm=40, pitch_sequence="SMLLMS", tire_size="205/55R16"
+            image_to_grey(ribs_image()), width_mm=40, pitch_sequence="SMLLMS" * 7, tire_size="205/55R16"
         )
         p = result.pattern
-        assert p.pitch_count == 6
+        assert p.pitch_count == 42
         assert sum(p.pitch_lengths) == pytest.approx(p.circumferential_length)
         assert p.circumferential_length == pytest.approx(np.pi * 0.6319, rel=1e-9)
         assert p.t_mean == pytest.approx(0.75, abs=1e-3)  # stretching keeps the land share
