@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from . import _checks
 from .errors import TreadexError
 from .kinematics import RollingKinematics
 
@@ -67,6 +68,7 @@ class RollingResult:
         stop = self._check_step(stop - 1) + 1
         s = self.setup
         n = s.G.shape[0]
+        _checks.grid_size(f"frames {start}-{stop}", stop - start, s.G.size)
         tread_rows = material_tread_rows(self.kinematics.steps, n, s.T_band.shape[0], s.start_row)
         k = np.arange(start, stop)[:, None]
         material = k - np.arange(n)[None, :] + n - 1  # (steps, n)

@@ -251,6 +251,9 @@ def third_octave_levels(signal, time_step, reference=1.0, a_weighted=False, unit
             power[1:] *= 10 ** (a_weighting(frequency[1:]) / 10)
         power[0] = 0.0
     nominal = np.asarray(NOMINAL_THIRD_OCTAVE_CENTRES if centres is None else centres, float)
+    unknown = sorted(set(nominal.tolist()) - set(NOMINAL_THIRD_OCTAVE_CENTRES))
+    if unknown:
+        raise TreadexError(f"centres: {unknown[0]:g} Hz is not an IEC 61260-1 nominal 1/3-octave centre")
     exact, lower, upper = third_octave_edges(nominal)
     keep = upper <= 0.5 / dt
     nominal, lower, upper = nominal[keep], lower[keep], upper[keep]
