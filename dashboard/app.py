@@ -1,0 +1,66 @@
+"""The treadex designer's app: ``panel serve dashboard/app.py`` (or ``treadex serve``).
+
+Each browser session runs this module anew and builds its own state and views in
+:func:`create_app`; nothing mutable lives at module level.
+"""
+
+import holoviews as hv
+import panel as pn
+
+from dashboard.sidebar import AnnotationPanel, FootprintPanel, OperatingPanel, ProjectPanel, RoadPanel, TreadPanel
+from dashboard.report import validation_notes
+from dashboard.state import AppState
+from dashboard.views import DynamicsView, FootprintView, HistoryView, MechanicsView, SpectraView, TreadView, status_html
+
+TITLE = "treadex — tread-pattern excitation"
+
+
+def _notifier(kind):
+    def notify(message):
+        notifications = pn.state.notifications
+        if notifications is not None:
+            getattr(notifications, kind)(message, duration=6000)
+    return notify
+
+
+def create_app(pattern=None):
+    """Build one session's state, sidebar sections and main views in a BootstrapTemplate (no CDN fonts)."""
+    pn.extension("tabulator", notifications=True, throttled=True)
+    hv.extension("bokeh", logo=False)
+    state = AppState(notify=_notifier("error"), warn=_notifier("warning"), pattern=pattern,
+                     batch=lambda: pn.io.hold(freeze=True))
+    mechanics = MechanicsView(state)
+    report_note = pn.pane.Markdown(
+        "### Report\nThe **Download report** button (sidebar, *Project*) writes one self-contained HTML file: "
+        "the parameters, tread maps, heatmaps, histories, spectra (interactive Bokeh) and validation notes. "
+        "It opens offline. The same report comes headless from `treadex report … --out report.html`.")
+    tabs = pn.Tabs(
+        ("Tread", TreadView(state)),
+        ("Footprint", FootprintView(state)),
+        ("Time histories", HistoryView(state)),
+        ("Spectra", SpectraView(state)),
+        ("Tread dynamics", DynamicsView(state)),
+        ("Tread mechanics", mechanics),
+        ("Report", pn.Column(report_note, pn.pane.HTML(pn.bind(
+            lambda revision: "<h4>Validation notes</h4>" + validation_notes(state.run, state.notes),
+            state.param.revision), sizing_mode="stretch_width"))),
+        dynamic=True, sizing_mode="stretch_width",
+    )
+    status = pn.pane.HTML(pn.bind(lambda revision, error: status_html(state), state.param.revision,
+                                  state.param.last_error), sizing_mode="stretch_width", height=30)  # fixed: no re-layout
+    sidebar = [
+        pn.Card(TreadPanel(state), title="Tread", sizing_mode="stretch_width"),
+        pn.Card(AnnotationPanel(state), title="Annotations", sizing_mode="stretch_width"),
+        pn.Card(FootprintPanel(state), title="Footprint", collapsed=True, sizing_mode="stretch_width"),
+        pn.Card(RoadPanel(state), title="Road", collapsed=True, sizing_mode="stretch_width"),
+        pn.Card(OperatingPanel(state), title="Operating point", sizing_mode="stretch_width"),
+        pn.Card(ProjectPanel(state), title="Project", sizing_mode="stretch_width"),
+    ]
+    template = pn.template.BootstrapTemplate(title=TITLE, sidebar=sidebar, main=[status, tabs], sidebar_width=380)
+    pn.state.onload(mechanics.solve)
+    template.state = state  # for tests and the benchmark
+    return template
+
+
+if pn.state.served:
+    create_app().servable()

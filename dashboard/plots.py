@@ -1,0 +1,200 @@
+"""HoloViews elements of core results, in display units. Drawing only: no physics.
+
+Orientation (the core's conventions, see the contract):
+
+* patch maps (G, R, P): ``hv.Image(array, bounds=(left, bottom, right, top))`` draws
+  array row 0 at the top, so row 0 — the leading edge, x = +n·dx/2 — is at the top
+  and the rolling direction points up the page;
+* tread maps: the vertical axis is the distance along the band from image row 0,
+  increasing downwards (``invert_yaxis``), so image row 0 — which enters the patch
+  first — is at the top, as in the image file.
+"""
+
+import holoviews as hv
+import holoviews.plotting.bokeh  # noqa: F401 - registers the backend that .opts() needs
+import numpy as np
+
+hv.Store.set_current_backend("bokeh")
+
+from . import units as du
+
+LEADING = "leading edge ↑ (rolling direction up)"
+_DISPLAY_PIXELS = 900
+
+
+def _mm(units):
+    return du.label(units, "small_length")
+
+
+def _len(units, metres):
+    return du.from_si(units, "small_length", metres)
+
+
+def patch_bounds(shape, dx, dy, units):
+    """(left, bottom, right, top) of a patch map in display lengths: x forward up, y lateral."""
+    n, m = shape
+    half_x, half_y = _len(units, n * dx / 2), _len(units, m * dy / 2)
+    return (-half_y, -half_x, half_y, half_x)
+
+
+def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None):
+    """A patch map (row 0 = leading edge at the top) with its colour bar in ``clabel``."""
+    unit = _mm(units)
+    image = hv.Image(
+        np.asarray(array, float), bounds=patch_bounds(np.shape(array), dx, dy, units),
+        kdims=[hv.Dimension("y", label=f"lateral y [{unit}]"), hv.Dimension("x", label=f"x forward [{unit}] — {LEADING}")],
+        vdims=[hv.Dimension("value", label=clabel)],
+    )
+    opts = dict(cmap=cmap, colorbar=True, title=f"{title} · leading edge at the top", tools=["hover", "tap"],
+                aspect="equal", responsive=True,
+                min_height=320, clabel=clabel, framewise=True)
+    if clim is not None:
+        opts["clim"] = clim
+    return image.opts(**opts)
+
+
+def patch_cell(x, y, shape, dx, dy, units):
+    """(row, column) of the patch element under display coordinates (x forward, y lateral), or None."""
+    n, m = shape
+    x_si, y_si = du.to_si(units, "small_length", x), du.to_si(units, "small_length", y)
+    row = int(np.floor((n * dx / 2 - x_si) / dx))
+    col = int(np.floor((y_si + m * dy / 2) / dy))
+    if 0 <= row < n and 0 <= col < m:
+        return row, col
+    return None
+
+
+def band_image(array, dx, dy, units, title, clabel, cmap="gray", clim=(0, 1)):
+    """A tread-band map: row 0 (enters the patch first) at the top, axis = distance along the band."""
+    array = np.asarray(array, float)
+    rows, cols = array.shape
+    unit = _mm(units)
+    image = hv.Image(
+        array[::-1], bounds=(0, 0, _len(units, cols * dy), _len(units, rows * dx)),
+        kdims=[hv.Dimension("across", label=f"across (image column) [{unit}]"),
+               hv.Dimension("along", label=f"along band from row 0 [{unit}] (row 0 enters first, top)")],
+        vdims=[hv.Dimension("value", label=clabel)],
+    )
+    aspect = band_aspect(rows, cols, dx, dy)
+    return image.opts(cmap=cmap, clim=clim, colorbar=True, title=title, invert_yaxis=True, tools=["hover"],
+                      responsive=True, aspect=aspect, framewise=True)
+
+
+def band_aspect(rows, cols, dx, dy):
+    """Width/height of a band map's frame: the physical ratio, kept between 0.6 and 6."""
+    return float(np.clip((cols * dy) / (rows * dx), 0.6, 6.0))
+
+
+def _stride(shape):
+    return max(1, int(np.ceil(max(shape) / _DISPLAY_PIXELS)))
+
+
+def tread_image(result, units, selected=None):
+    """Pixel-level T of a tread image with the groove outlines, region ids and the picked region."""
+    step = _stride(result.pixel_t.shape)
+    px_x, px_y = result.pixel_size
+    t = result.pixel_t[::step, ::step]
+    layers = [band_image(t, px_x * step, px_y * step, units, "Tread image: T per pixel, outlines, region ids",
+                         "T [-]", cmap="gray").opts(tools=["hover", "tap"])]
+    if result.regions is not None and len(result.regions):
+        labels = result.regions.labels[::step, ::step]
+        edge = np.zeros(labels.shape, bool)
+        edge[:-1] |= labels[:-1] != labels[1:]
+        edge[:, :-1] |= labels[:, :-1] != labels[:, 1:]
+        outline = np.where(edge, 1.0, np.nan)
+        layers.append(band_image(outline, px_x * step, px_y * step, units, "", "outline", cmap=["#ff3b30"],
+                                 clim=(0, 1)).opts(colorbar=False, alpha=0.9, tools=[]))
+        if selected is not None and 1 <= selected <= len(result.regions):
+            pick = np.where(labels == selected, 1.0, np.nan)
+            layers.append(band_image(pick, px_x * step, px_y * step, units, "", "picked", cmap=["#ff9500"],
+                                     clim=(0, 1)).opts(colorbar=False, alpha=0.6, tools=[]))
+        points = [(_len(units, r.point_m[1]), _len(units, r.point_m[0]), str(r.id)) for r in result.regions.regions]
+        layers.append(hv.Labels(points, kdims=["across", "along"], vdims=["id"]).opts(
+            text_color="#0a84ff", text_font_size="10pt"))
+    return hv.Overlay(layers).opts(title="Tread image: T per pixel, outlines, region ids (tap a groove)")
+
+
+def histories(run, units, names):
+    """Force histories of zones and probes [force unit] against time [s]."""
+    result = run.result
+    force = du.label(units, "force")
+    curves = []
+    for name in names:
+        if name in result.zone_force:
+            values = result.zone_force[name]
+        elif name.startswith("probe "):
+            index = [f"probe {i},{j}" for i, j in result.setup.probes].index(name)
+            values = result.probe_force[index]
+        else:
+            continue
+        curves.append(hv.Curve((result.time, du.from_si(units, "force", values)), "time", "force", label=name))
+    if not curves:
+        curves = [hv.Curve([], "time", "force")]
+    return hv.Overlay(curves).opts(
+        hv.opts.Curve(xlabel="time [s]", ylabel=f"zone force [{force}]", responsive=True, min_height=280,
+                      tools=["hover"]),
+    ).opts(title="Zone and probe force histories", legend_position="right", framewise=True)
+
+
+def global_histories(run, units):
+    """P_avg, centre of pressure and moments against time."""
+    r = run.result
+    t = r.time
+    p = hv.Curve((t, du.from_si(units, "pressure", r.p_avg)), "time", "P_avg").opts(
+        ylabel=f"P_avg [{du.label(units, 'pressure')}]", title="Average pressure P_avg (Eq. 8)")
+    cop = (hv.Curve((t, _len(units, r.cop_x)), "time", "CoP", label="CoP x (forward)")
+           * hv.Curve((t, _len(units, r.cop_y)), "time", "CoP", label="CoP y (lateral)")).opts(
+        title="Centre of pressure")
+    cop = cop.opts(hv.opts.Curve(ylabel=f"CoP [{_mm(units)}]"))
+    moment = du.label(units, "moment")
+    moments = (hv.Curve((t, du.from_si(units, "moment", r.pitching_moment)), "time", "moment", label="pitching")
+               * hv.Curve((t, du.from_si(units, "moment", r.rolling_moment)), "time", "moment", label="rolling")).opts(
+        title="Moments about the patch centre")
+    moments = moments.opts(hv.opts.Curve(ylabel=f"moment [{moment}]"))
+    opts = hv.opts.Curve(xlabel="time [s]", responsive=True, min_height=220, tools=["hover"], framewise=True)
+    return (p + cop + moments).opts(opts).cols(1)
+
+
+def spectrum_plot(frequency, values, ylabel, title, markers, logy=True, xlabel="frequency [Hz]"):
+    """A spectrum on log axes with labelled vertical markers {label: [frequencies]}."""
+    keep = frequency > 0
+    curve = hv.Curve((frequency[keep], values[keep]), "frequency", "value", label="spectrum").opts(
+        logx=True, logy=logy, xlabel=xlabel, ylabel=ylabel, responsive=True, min_height=360, tools=["hover"],
+        title=title, framewise=True)
+    colours = {"pitch harmonics": "#ff9500", "tread natural frequency (quasi-static limit)": "#ff3b30",
+               "Nyquist": "#8e8e93"}
+    layers = [curve]
+    for label, freqs in markers.items():
+        freqs = [f for f in np.atleast_1d(freqs) if f > 0]
+        if freqs:
+            layers.append(hv.VLines(freqs, label=label).opts(color=colours.get(label, "#34c759"), line_dash="dashed",
+                                                            line_width=1.5))
+    return hv.Overlay(layers).opts(legend_position="top_left")
+
+
+def band_levels_plot(levels, title):
+    """1/3-octave band levels as bars."""
+    finite = np.isfinite(levels.level_db)
+    centres = [f"{c:g}" for c in levels.centre[finite]]
+    unit = f" re {levels.reference:g} {levels.unit}" if levels.unit else ""
+    return hv.Bars((centres, levels.level_db[finite]), "band [Hz]", "level").opts(
+        ylabel=f"{levels.weighting}-weighted level [dB{unit}]", xrotation=60, responsive=True, min_height=360,
+        title=title, tools=["hover"], framewise=True)
+
+
+def mesh_plot(field, units, title):
+    """FE mesh (quad edges) with the vertical stress at the vertices, in display lengths."""
+    x, y = _len(units, field.vertices[0]), _len(units, field.vertices[1])
+    quads = field.quads.T
+    pressure = du.from_si(units, "pressure", field.pressure)
+    unit = _mm(units)
+    edges = np.vstack([np.sort(quads[:, [a, b]], axis=1) for a, b in ((0, 1), (1, 2), (2, 3), (3, 0))])
+    edges = np.unique(edges, axis=0)
+    lines = hv.Segments((x[edges[:, 0]], y[edges[:, 0]], x[edges[:, 1]], y[edges[:, 1]]),
+                        kdims=["x", "y", "x1", "y1"]).opts(color="#8e8e93", line_width=0.4)
+    stress = hv.Points((x, y, pressure), kdims=["x", "y"], vdims=["stress"]).opts(
+        color="stress", cmap="viridis", size=5, colorbar=True, tools=["hover"],
+        clabel=f"−σ_yy [{du.label(units, 'pressure')}]")
+    return (lines * stress).opts(
+        hv.opts.Points(xlabel=f"x [{unit}]", ylabel=f"y above carcass line [{unit}]", data_aspect=1,
+                       responsive=True, min_height=300, title=title, framewise=True))

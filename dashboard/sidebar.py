@@ -1,0 +1,202 @@
+"""Sidebar sections: one :class:`panel.viewable.Viewer` each, widgets made from the settings' params.
+
+Basic settings show at once; advanced ones (precedence >= ``ADVANCED``) sit in a
+collapsed card. Sliders are throttled: the core runs when the slider is released.
+"""
+
+import io
+
+import panel as pn
+import param
+from panel.viewable import Viewer
+
+from core.errors import TreadexError
+
+from .state import MAX_UPLOAD_BYTES
+from .views import RegionTable
+
+
+def _widgets(settings, names):
+    """Editable, throttled sliders for numbers: drag (runs on release) or type an exact value."""
+    spec = {}
+    for name in names:
+        p = settings.param[name]
+        css = {"css_classes": [widget_class(settings, name)]}
+        if isinstance(p, param.Integer):
+            spec[name] = {"type": pn.widgets.EditableIntSlider, "throttled": True, **css}
+        elif isinstance(p, param.Number):
+            spec[name] = {"type": pn.widgets.EditableFloatSlider, "throttled": True, **css}
+        else:
+            spec[name] = css
+    return spec
+
+
+def widget_class(settings, name):
+    """CSS class of the widget of one setting (stable hooks for browser tests)."""
+    return f"w-{type(settings).__name__.removesuffix('Settings').lower()}-{name}"
+
+
+def settings_panel(settings, title=None):
+    """Basic widgets, then an "Advanced" card, of one settings object."""
+    basic, advanced = settings.basic_names(), settings.advanced_names()
+    parts = [pn.Param(settings, parameters=basic, show_name=False, widgets=_widgets(settings, basic),
+                      sizing_mode="stretch_width")]
+    if advanced:
+        parts.append(pn.Card(pn.Param(settings, parameters=advanced, show_name=False,
+                                      widgets=_widgets(settings, advanced), sizing_mode="stretch_width"),
+                             title="Advanced", collapsed=True, sizing_mode="stretch_width"))
+    return pn.Column(*parts, sizing_mode="stretch_width")
+
+
+def _upload(label, accept, callback, css):
+    widget = pn.widgets.FileInput(accept=accept, name=label, sizing_mode="stretch_width", css_classes=[css])
+
+    def received(event):
+        if widget.value is not None:
+            callback(widget.filename or "upload", widget.value)
+
+    widget.param.watch(received, "value")
+    return widget
+
+
+class TreadPanel(Viewer):
+    """Library pattern or uploaded image, scale, threshold, mode, element size and band."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self.upload = _upload("Tread image", ".png,.jpg,.jpeg,.tif,.tiff,.bmp", state.upload_tread_image,
+                              "w-upload-tread")
+        self._layout = pn.Column(
+            pn.pane.Markdown(f"Upload a tread image (PNG, JPEG, TIFF, BMP; at most "
+                             f"{MAX_UPLOAD_BYTES // 2**20} MB) or pick a library pattern. Image rows are the "
+                             "rolling direction; the top row enters the patch first."),
+            self.upload, settings_panel(state.tread), sizing_mode="stretch_width")
+
+    def __panel__(self):
+        return self._layout
+
+
+class RegionEdit(param.Parameterized):
+    """Rib-height ratio of the picked groove region."""
+
+    ratio = param.Number(default=0.0, bounds=(0.0, 1.0), step=0.05, precedence=1,
+                         label="Rib-height ratio of the picked region", doc="Rib height / tread height, in [0, 1].")
+
+
+class AnnotationPanel(Viewer):
+    """Pick a groove on the tread image (tap), set its rib-height ratio; the region table is editable."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self.edit = RegionEdit()
+        self.apply = pn.widgets.Button(name="Apply ratio", button_type="primary", disabled=True,
+                                       css_classes=["w-apply-ratio"])
+        self.apply.on_click(lambda event: self._apply())
+        self.picked = pn.pane.Markdown("Tap a groove on the tread image to pick it.", sizing_mode="stretch_width",
+                                       height=40)
+        self.table = RegionTable(state)
+        state.param.watch(lambda e: self._picked(), ["selected_region", "tread_result"])
+        self._layout = pn.Column(self.picked, pn.widgets.EditableFloatSlider.from_param(self.edit.param.ratio,
+                                                                                css_classes=["w-region-ratio"]),
+                                 self.apply, self.table, sizing_mode="stretch_width")
+
+    def _picked(self):
+        region_id = self.state.selected_region
+        result = self.state.tread_result
+        if region_id is None or result is None or result.regions is None:
+            self.picked.object = "Tap a groove on the tread image to pick it."
+            self.apply.disabled = True
+            return
+        region = result.regions.regions[region_id - 1]
+        self.picked.object = f"Picked region **{region_id}**: ratio {region.rib_height_ratio:g}, T {region.t:.3f}"
+        self.edit.ratio = region.rib_height_ratio
+        self.apply.disabled = False
+
+    def _apply(self):
+        if self.state.selected_region is not None:
+            self.state.set_region_ratio(self.state.selected_region, self.edit.ratio)
+
+    def __panel__(self):
+        return self._layout
+
+
+class FootprintPanel(Viewer):
+    """Parametric footprint shape, or an uploaded measured pressure map."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.upload = _upload("Measured pressure map", ".csv,.png,.tif,.tiff,.jpg,.jpeg,.bmp",
+                              state.upload_footprint_map, "w-upload-footprint")
+        self._layout = pn.Column(settings_panel(state.footprint), self.upload, sizing_mode="stretch_width")
+
+    def __panel__(self):
+        return self._layout
+
+
+class RoadPanel(Viewer):
+    """Road texture kind and parameters or a height file; bedding stiffness and reference percentile."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.upload = _upload("Road height file", ".csv,.npy", state.upload_road_file, "w-upload-road")
+        self._layout = pn.Column(settings_panel(state.road), self.upload, sizing_mode="stretch_width")
+
+    def __panel__(self):
+        return self._layout
+
+
+class OperatingPanel(Viewer):
+    """Load, speed, revolutions and the unit system (all labels and axes follow)."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self._layout = settings_panel(state.operating)
+
+    def __panel__(self):
+        return self._layout
+
+
+class ProjectPanel(Viewer):
+    """Save and load a ``.treadex.json`` project; download the HTML report."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self.save = pn.widgets.FileDownload(callback=self._project_bytes, filename="design.treadex.json",
+                                            label="Save project", button_type="success", sizing_mode="stretch_width",
+                                            css_classes=["w-project-save"])
+        self.load = _upload("Load project", ".json", self._load, "w-project-load")
+        self.report = pn.widgets.FileDownload(callback=self._report_bytes, filename="treadex-report.html",
+                                              label="Download report", button_type="primary",
+                                              sizing_mode="stretch_width", css_classes=["w-report-download"])
+        self._layout = pn.Column(self.save, self.load, self.report, sizing_mode="stretch_width")
+
+    def _project_bytes(self):
+        from .project_io import project_of_state
+        from core.project import project_to_json
+
+        return io.BytesIO(project_to_json(project_of_state(self.state)).encode("utf-8"))
+
+    def _load(self, filename, data):
+        from .project_io import apply_project
+        from core.project import project_from_json
+
+        try:
+            project = project_from_json(data.decode("utf-8", errors="strict"), source=filename)
+        except UnicodeDecodeError:
+            self.state._reject(f"project: {filename} is not UTF-8 JSON")
+            return
+        except TreadexError as exc:
+            self.state._reject(str(exc).splitlines()[0])
+            return
+        apply_project(self.state, project)
+
+    def _report_bytes(self):
+        from .report import report_html
+
+        return io.BytesIO(report_html(self.state).encode("utf-8"))
+
+    def __panel__(self):
+        return self._layout

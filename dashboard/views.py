@@ -1,0 +1,534 @@
+"""Main views (tabs): one :class:`panel.viewable.Viewer` each, reading :class:`~dashboard.state.AppState`.
+
+Every plot is a ``hv.DynamicMap`` bound to the state result it draws (``tread_result``,
+``run`` ...), the units and the view's own parameters, held by one pane for the
+session: updates stream into the existing Bokeh figure, so zoom and pan survive a
+re-run, and a speed change leaves the tread plots alone.
+"""
+
+import asyncio
+import html
+
+import holoviews as hv
+import numpy as np
+import pandas as pd
+import panel as pn
+import param
+from panel.viewable import Viewer
+
+from core import spectra
+from core.errors import TreadexError
+from core.tread_dynamics import discretise, wave_speed_from_density
+
+from . import plots
+from . import units as du
+
+
+def _units(state):
+    return state.operating.units
+
+
+def status_html(state):
+    """A machine-readable status line (browser tests and the benchmark read its data attributes)."""
+    run, tread = state.run, state.tread_result
+    if run is None or tread is None:
+        return '<span class="treadex-status" data-revision="0">computing…</span>'
+    peak = run.dominant_frequency("leading")
+    regions = 0 if tread.regions is None else len(tread.regions)
+    text = (f"run {state.revision}: {tread.pattern.name or 'tread'} · T mean {tread.pattern.t_mean:.4f} · "
+            f"{run.kinematics.steps} steps · leading-zone peak {peak:.1f} Hz")
+    return (
+        f'<span class="treadex-status" data-revision="{state.revision}" data-peak="{peak:.6g}" '
+        f'data-t-mean="{tread.pattern.t_mean:.8g}" data-regions="{regions}" '
+        f'data-units="{html.escape(_units(state))}" data-error="{html.escape(state.last_error)}">'
+        f"{html.escape(text)}</span>"
+    )
+
+
+class TreadView(Viewer):
+    """Tread image with region outlines (tap to pick a groove), T and IT maps, land/sea and pitches."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        # a tap stream must be one of the DynamicMap's own streams to reach an overlay's plot
+        self.tap = hv.streams.SingleTap(transient=True)
+        self.tap.add_subscriber(self._tapped)
+        image = hv.DynamicMap(self._image, streams=[
+            hv.streams.Params(parameterized=state, parameters=["tread_result", "selected_region"]),
+            hv.streams.Params(parameterized=state.operating, parameters=["units"]), self.tap])
+        self._image_pane = pn.pane.HoloViews(image, linked_axes=False, sizing_mode="stretch_width")
+        t_map = hv.DynamicMap(pn.bind(self._grid, state.param.tread_result, state.operating.param.units, "T"))
+        it_map = hv.DynamicMap(pn.bind(self._grid, state.param.tread_result, state.operating.param.units, "IT"))
+        self._layout = pn.Column(
+            self._image_pane,
+            pn.Row(pn.pane.HoloViews(t_map, linked_axes=False, sizing_mode="stretch_width"),
+                   pn.pane.HoloViews(it_map, linked_axes=False, sizing_mode="stretch_width")),
+            pn.pane.Markdown(pn.bind(self._summary, state.param.tread_result, state.operating.param.units),
+                             sizing_mode="stretch_width", height=80),
+            sizing_mode="stretch_width",
+        )
+
+    def _image(self, tread_result, selected_region, units, x=None, y=None):
+        return plots.tread_image(self.state.tread_result, _units(self.state), selected_region)
+
+    def _tapped(self, x=None, y=None):
+        if x is None or y is None:
+            return
+        units = _units(self.state)
+        self.state.select_point(du.to_si(units, "small_length", x) * 1e3, du.to_si(units, "small_length", y) * 1e3)
+
+    def _grid(self, tread_result, units, which):
+        pattern = self.state.tread_result.pattern
+        window = min(pattern.shape[0], int(np.ceil(pattern.width / pattern.dx)))  # a square stretch of band
+        array = (pattern.T if which == "T" else pattern.IT)[:window]
+        title = ("T (tread pattern matrix, Eq. 4-7)" if which == "T" else "IT (integer tread pattern)") + \
+            f" — first {window} rows of {pattern.shape[0]}"
+        return plots.band_image(array, pattern.dx, pattern.dy, _units(self.state), title, f"{which} [-]",
+                                cmap="viridis")
+
+    def _summary(self, tread_result, units):
+        pattern = self.state.tread_result.pattern
+        units = _units(self.state)
+        mm = du.label(units, "small_length")
+        length = du.from_si(units, "small_length", pattern.circumferential_length)
+        lengths = du.from_si(units, "small_length", np.asarray(pattern.pitch_lengths or [pattern.circumferential_length]))
+        sequence = html.escape(pattern.pitch_sequence[:80] + ("…" if len(pattern.pitch_sequence) > 80 else ""))
+        return (
+            f"**{html.escape(pattern.name or 'tread')}** — land/sea ratio "
+            f"**{pattern.contact_ratio:.3f} : {1 - pattern.contact_ratio:.3f}**, mean T {pattern.t_mean:.4f}, "
+            f"grid {pattern.shape[0]} × {pattern.shape[1]} elements of "
+            f"{du.from_si(units, 'small_length', pattern.dx):.4g} × {du.from_si(units, 'small_length', pattern.dy):.4g} {mm}\n\n"
+            f"Band {length:.5g} {mm} around, **{pattern.pitch_count} pitches** "
+            f"(length {lengths.min():.4g}–{lengths.max():.4g} {mm}); sequence `{sequence or '—'}`"
+        )
+
+    def __panel__(self):
+        return self._layout
+
+
+class FootprintView(Viewer):
+    """G, R and P on the patch at a time step, animated by a Player; tap the P map to add a probe."""
+
+    step = param.Integer(default=0, bounds=(0, 1), precedence=1, doc="Time step shown.")
+    fixed_colours = param.Boolean(default=True, precedence=2,
+                                  doc="Keep the P colour range fixed over the run (max of the run).")
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self._sync_steps()
+        state.param.watch(lambda e: self._sync_steps(), "run")
+        self.tap = hv.streams.Tap(transient=True)
+        self.tap.add_subscriber(self._tapped)
+        p_map = hv.DynamicMap(self._p_map, streams=[
+            hv.streams.Params(parameterized=state, parameters=["run"]),
+            hv.streams.Params(parameterized=state.operating, parameters=["units"]),
+            hv.streams.Params(parameterized=self, parameters=["step", "fixed_colours"]), self.tap])
+        units = state.operating.param.units
+        g_map = hv.DynamicMap(pn.bind(self._g_map, state.param.footprint_result, units))
+        r_map = hv.DynamicMap(pn.bind(self._r_map, state.param.run, units, self.param.step))
+        self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop",
+                                                   sizing_mode="stretch_width", show_value=True)
+        self._layout = pn.Column(
+            pn.Row(self.player, pn.widgets.Checkbox.from_param(self.param.fixed_colours)),
+            pn.pane.HoloViews(p_map, linked_axes=False, sizing_mode="stretch_width", min_height=360, max_width=900),
+            pn.Row(pn.pane.HoloViews(g_map, linked_axes=False, sizing_mode="stretch_width", min_height=320),
+                   pn.pane.HoloViews(r_map, linked_axes=False, sizing_mode="stretch_width", min_height=320)),
+            pn.pane.Markdown(pn.bind(self._notes, state.param.run), sizing_mode="stretch_width", height=50),
+            sizing_mode="stretch_width",
+        )
+
+    def _sync_steps(self):
+        if self.state.run is None:
+            return
+        last = self.state.run.kinematics.steps - 1
+        if tuple(self.param.step.bounds) != (0, last):  # unchanged widgets cause no page re-layout
+            self.param.step.bounds = (0, last)
+        if self.step > last:
+            self.step = last
+
+    def _p_map(self, run, units, step, fixed_colours, x=None, y=None):
+        fixed = fixed_colours
+        run, units = self.state.run, _units(self.state)
+        step = min(step, run.kinematics.steps - 1)
+        frame = du.from_si(units, "pressure", run.result.frame(step))
+        label = du.label(units, "pressure")
+        clim = None
+        if fixed:
+            clim = (0, float(du.from_si(units, "pressure", np.max(run.result.p_avg)) * run.footprint.g_max * 1.2))
+        t = run.result.time[step]
+        image = plots.patch_image(frame, run.footprint.dx, run.footprint.dy, units,
+                                  f"P at step {step} (t = {t * 1e3:.2f} ms), Eq. 7 — tap to add a probe",
+                                  f"P [{label}]", cmap="inferno", clim=clim)
+        probes = run.result.setup.probes
+        if probes:
+            n, m = run.footprint.shape
+            x = [du.from_si(units, "small_length", (n / 2 - i - 0.5) * run.footprint.dx) for i, _ in probes]
+            y = [du.from_si(units, "small_length", (j + 0.5 - m / 2) * run.footprint.dy) for _, j in probes]
+            return image * hv.Points((y, x)).opts(color="cyan", size=9, marker="x")
+        return image
+
+    def _g_map(self, footprint_result, units):
+        fp, units = self.state.footprint_result, _units(self.state)
+        return plots.patch_image(fp.G, fp.dx, fp.dy, units, "G (global distribution, mean 1 on contact)", "G [-]")
+
+    def _r_map(self, run, units, step):
+        run, units = self.state.run, _units(self.state)
+        step = min(step, run.kinematics.steps - 1)
+        n = run.footprint.shape[0]
+        rows = step + n - 1 - np.arange(n)  # road row under each patch row (core.kinematics)
+        R = run.result.setup.R_road[rows] * run.footprint.mask
+        return plots.patch_image(du.from_si(units, "pressure", R), run.footprint.dx, run.footprint.dy, units,
+                                 f"R (road texture pressure) at step {step}", f"R [{du.label(units, 'pressure')}]",
+                                 cmap="magma")
+
+    def _tapped(self, x=None, y=None):
+        run = self.state.run
+        if run is None or x is None:
+            return
+        cell = plots.patch_cell(y, x, run.footprint.shape, run.footprint.dx, run.footprint.dy, _units(self.state))
+        if cell is not None:
+            self.state.add_probe(*cell)
+
+    def _notes(self, revision):
+        run = self.state.run
+        k = run.kinematics
+        return (f"dt = {k.time_step * 1e6:.3g} µs (one element per step), {k.steps} steps, Nyquist "
+                f"{k.nyquist:.4g} Hz, resolution {k.frequency_resolution:.3g} Hz. Equilibrium error "
+                f"{run.result.equilibrium_error:.2e}. Row 0 of every map is the leading edge (top).")
+
+    def __panel__(self):
+        return self._layout
+
+
+class HistoryView(Viewer):
+    """Zone, rib and probe force histories, P_avg, CoP and moments."""
+
+    zones = param.ListSelector(default=["leading", "trailing"], objects=["leading", "trailing"], precedence=1,
+                               doc="Zones, ribs and probes to plot.")
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self._sync_zones()
+        state.param.watch(lambda e: self._sync_zones(), "run")
+        chooser = pn.widgets.MultiChoice.from_param(self.param.zones, sizing_mode="stretch_width")
+        units = state.operating.param.units
+        zone_plot = hv.DynamicMap(pn.bind(self._zones, state.param.run, units, self.param.zones))
+        global_plot = pn.bind(self._globals, state.param.run, units)  # a layout: re-rendered (DynamicMaps hold one element)
+        self._layout = pn.Column(chooser, pn.pane.HoloViews(zone_plot, linked_axes=False, sizing_mode="stretch_width", min_height=300),
+                                 pn.pane.HoloViews(global_plot, linked_axes=False, sizing_mode="stretch_width"),
+                                 sizing_mode="stretch_width")
+
+    def _names(self):
+        result = self.state.run.result
+        return list(result.zone_force) + [f"probe {i},{j}" for i, j in result.setup.probes]
+
+    def _sync_zones(self):
+        if self.state.run is None:
+            return
+        names = self._names()
+        if list(self.param.zones.objects) != names:  # unchanged widgets cause no page re-layout
+            self.param.zones.objects = names
+        kept = [z for z in self.zones if z in names]
+        new_probes = [n for n in names if n.startswith("probe ") and n not in self.zones]
+        zones = (kept or names[:2]) + new_probes
+        if zones != list(self.zones):
+            self.zones = zones
+
+    def _zones(self, run, units, zones):
+        return plots.histories(self.state.run, _units(self.state), zones)
+
+    def _globals(self, run, units):
+        return plots.global_histories(self.state.run, _units(self.state))
+
+    def __panel__(self):
+        return self._layout
+
+
+class SpectraView(Viewer):
+    """Amplitude, PSD, order and 1/3-octave spectra of a zone with pitch, tread and Nyquist markers."""
+
+    zone = param.Selector(default="leading", objects=["leading"], precedence=1, doc="Zone whose force is analysed.")
+    kind = param.Selector(default="amplitude", objects=["amplitude", "PSD", "orders", "1/3 octave"], precedence=2,
+                          doc="Spectrum kind.")
+    a_weighted = param.Boolean(default=False, precedence=3, label="A-weighted", doc="A-weight the 1/3-octave levels.")
+    window = param.Selector(default="hann", objects=["hann", "boxcar", "flattop", "blackman"], precedence=4,
+                            doc="Window of the amplitude spectrum.")
+    harmonics = param.Integer(default=5, bounds=(0, 50), precedence=5, doc="Pitch harmonics to mark.")
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self._sync()
+        state.param.watch(lambda e: self._sync(), "run")
+        plot = hv.DynamicMap(pn.bind(self._plot, state.param.run, state.operating.param.units, self.param.zone,
+                                     self.param.kind,
+                                     self.param.a_weighted, self.param.window, self.param.harmonics))
+        controls = pn.Param(self.param, parameters=["zone", "kind", "a_weighted", "window", "harmonics"],
+                            show_name=False, default_layout=pn.Row, sizing_mode="stretch_width")
+        self._layout = pn.Column(controls, pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width", min_height=380),
+                                 pn.pane.Markdown(pn.bind(self._notes, state.param.run), height=60,
+                                                  sizing_mode="stretch_width"),  # fixed height: no page re-layout
+                                 sizing_mode="stretch_width")
+
+    def _sync(self):
+        if self.state.run is None:
+            return
+        names = list(self.state.run.result.zone_force)
+        if list(self.param.zone.objects) != names:
+            self.param.zone.objects = names
+        if self.zone not in names:
+            self.zone = names[0]
+
+    def markers(self, maximum):
+        run = self.state.run
+        pitch = run.pitch_frequency
+        marks = {}
+        if self.harmonics and pitch < maximum:
+            marks["pitch harmonics"] = spectra.harmonic_markers(pitch, maximum, self.harmonics)
+        marks["tread natural frequency (quasi-static limit)"] = [run.tread_natural_frequency]
+        marks["Nyquist"] = [run.kinematics.nyquist]
+        return marks
+
+    def _plot(self, run, units, zone, kind, a_weighted, window, harmonics):
+        run, units = self.state.run, _units(self.state)
+        zone = zone if zone in run.result.zone_force else "leading"
+        force = run.result.zone_force[zone]
+        dt = run.kinematics.time_step
+        label = du.label(units, "force")
+        signal = du.from_si(units, "force", force)
+        if kind == "1/3 octave":
+            levels = spectra.third_octave_levels(signal, dt, a_weighted=a_weighted, unit=label)
+            return plots.band_levels_plot(levels, f"1/3-octave levels of zone {zone}")
+        if kind == "PSD":
+            s = spectra.power_spectral_density(signal, dt, unit=label)
+            return plots.spectrum_plot(s.frequency, s.values, f"PSD [{s.unit}]", f"PSD of zone {zone} (Welch)",
+                                       self.markers(s.frequency[-1]))
+        s = spectra.amplitude_spectrum(signal, dt, window=window, unit=label)
+        if kind == "orders":
+            rotation = run.kinematics.rotation_frequency
+            marks = {k: spectra.frequency_to_order(np.asarray(v), rotation)
+                     for k, v in self.markers(s.frequency[-1]).items()}
+            return plots.spectrum_plot(spectra.frequency_to_order(s.frequency, rotation), s.values,
+                                       f"amplitude [{label}]", f"Order spectrum of zone {zone}", marks,
+                                       xlabel="order [events per revolution]")
+        return plots.spectrum_plot(s.frequency, s.values, f"amplitude [{label}]",
+                                   f"Amplitude spectrum of zone {zone} ({window} window)",
+                                   self.markers(s.frequency[-1]))
+
+    def _notes(self, run):
+        k = run.kinematics
+        return (f"Pitch frequency {run.pitch_frequency:.4g} Hz ({run.tread.pitch_count} pitches × "
+                f"{k.rotation_frequency:.4g} Hz rotation); tread natural frequency C/(4h) "
+                f"{run.tread_natural_frequency:.4g} Hz — the method is quasi-static below it; Nyquist {k.nyquist:.4g} Hz; "
+                f"resolution {k.frequency_resolution:.3g} Hz; leading-zone peak {run.dominant_frequency('leading'):.4g} Hz.")
+
+    def __panel__(self):
+        return self._layout
+
+
+class DynamicsView(Viewer):
+    """The paper's Eq. 1-3 calculator and the quarter-wave rod natural frequencies."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        d = state.dynamics
+        inputs = pn.Param(d, parameters=d.basic_names(), show_name=False, widgets={
+            "modulus": {"type": pn.widgets.FloatInput}, "density": {"type": pn.widgets.FloatInput},
+            "tread_height": {"type": pn.widgets.FloatInput}, "upper_frequency": {"type": pn.widgets.FloatInput}})
+        names = [d.param[n] for n in d.basic_names()]
+        table = pn.bind(self._table, *names, d.param.units)
+        self._layout = pn.Row(pn.Column("### Inputs (Eq. 1-3)", inputs, width=320),
+                              pn.Column(pn.pane.Markdown(table, sizing_mode="stretch_width"),
+                                        sizing_mode="stretch_width"),
+                              sizing_mode="stretch_width")
+
+    def _table(self, *values):
+        d = self.state.dynamics
+        s = d.si()
+        units = d.units
+        try:
+            speed = wave_speed_from_density(s["modulus"], s["density"])
+            result = discretise(speed, s["upper_frequency"], s["steps"], s["tread_height"], s["modes"])
+        except (ValueError, ArithmeticError) as exc:  # TreadexError is a ValueError
+            return f"**Cannot compute:** {html.escape(str(exc).splitlines()[0])}"
+        mm = du.label(units, "small_length")
+        ws = du.label(units, "wave_speed")
+        rows = [
+            ("Wave speed C (Eq. 1)", f"{du.from_si(units, 'wave_speed', result.wave_speed):.5g} {ws}"),
+            ("Wavelength L = C/f (Eq. 2)", f"{du.from_si(units, 'small_length', result.wavelength):.5g} {mm}"),
+            ("Element size L/16", f"{du.from_si(units, 'small_length', result.element_size):.5g} {mm}"),
+            ("Time step t = (L/C)/32 (Eq. 3)", f"{result.time_step * 1e3:.5g} ms"),
+            ("Steps N", f"{result.steps}"),
+            ("Frequency resolution 1/(N t)", f"{result.frequency_resolution:.5g} Hz"),
+            ("Nyquist 1/(2t)", f"{result.nyquist:.5g} Hz"),
+            ("Spectral lines N/2", f"{result.spectral_lines}"),
+        ]
+        rows += [(f"Rod mode {i + 1}: (2n−1)·C/(4h)", f"{f:.5g} Hz") for i, f in enumerate(result.natural_frequencies)]
+        body = "\n".join(f"| {a} | {b} |" for a, b in rows)
+        return ("| Quantity | Value |\n|---|---|\n" + body +
+                "\n\nThe paper's example: 520 psi, 0.0415 lb/in³ → 2,200 in/s; 2,500 Hz → 0.0125 ms, "
+                "128 steps, 40 kHz Nyquist; 0.3 in tread → 1,833 Hz.")
+
+    def __panel__(self):
+        return self._layout
+
+
+class MechanicsView(Viewer):
+    """Plane-strain FE tread section (issue 7): mesh and stress, carcass-line stress, histories and FRF."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        m = state.mechanics
+        self.solve_button = pn.widgets.Button(name="Solve", button_type="primary", width=120)
+        self.solve_button.on_click(self._clicked)
+        inputs = pn.Param(m, parameters=m.basic_names(), show_name=False)
+        advanced = pn.Card(pn.Param(m, parameters=m.advanced_names(), show_name=False), title="Advanced",
+                           collapsed=True)
+        self._plots = pn.Column(pn.pane.Markdown("Press **Solve** (about 5 s)."), sizing_mode="stretch_width")
+        self.progress = pn.indicators.Progress(active=False, width=200, visible=False)
+        self._layout = pn.Row(pn.Column("### Section", inputs, advanced, pn.Row(self.solve_button, self.progress),
+                                        width=320),
+                              self._plots, sizing_mode="stretch_width")
+        state.param.watch(lambda e: self._draw(), ["mechanics_result"])
+        state.operating.param.watch(lambda e: self._draw(), ["units"])
+
+    async def _clicked(self, event):
+        await self.solve()
+
+    async def solve(self):
+        """Run the FE analyses in a worker thread (the page stays live) with a progress indicator."""
+        self.progress.param.update(visible=True, active=True)
+        self.solve_button.disabled = True
+        self._plots.loading = True
+        try:
+            result = await asyncio.to_thread(self.state.mechanics_solution)
+        except TreadexError as exc:
+            self.state._reject(str(exc).splitlines()[0])
+        else:
+            self.state.apply_mechanics(result)
+        finally:
+            self._plots.loading = False
+            self.solve_button.disabled = False
+            self.progress.param.update(visible=False, active=False)
+
+    def _draw(self):
+        result = self.state.mechanics_result
+        if result is None:
+            return
+        units = _units(self.state)
+        mm = du.label(units, "small_length")
+        rib, single, frf = result["rib"], result["single"], result["frf"]
+        stress_field = plots.mesh_plot(rib.field, units, f"Rib cell (r = {result['section'].rib_ratio:g}): mesh and −σ_yy")
+        carcass = (
+            hv.Curve((du.from_si(units, "small_length", rib.carcass.x), rib.carcass.pressure / rib.mean_contact_pressure),
+                     "x", "stress", label="rib cell").opts(xlabel=f"x from rib centre [{mm}]")
+            * hv.Scatter((du.from_si(units, "small_length", rib.node_x), rib.normalized_stress), "x", "stress",
+                         label="paper's 5 nodes (normalised to least under contact)").opts(size=8, color="#ff3b30")
+        ).opts(hv.opts.Curve(ylabel="carcass-line stress / mean under contact", responsive=True, min_height=260,
+                             title=f"Carcass-line stress (Fig. 9-11): rib factor {rib.rib_factor:.3f}"))
+        single_curve = hv.Curve(
+            (du.from_si(units, "small_length", single.carcass.x), single.carcass.pressure / single.centre_pressure),
+            "x", "stress").opts(xlabel=f"x from block centre [{mm}]", ylabel="stress / centre",
+                                 title=f"Single block (Fig. 8): edge/centre {single.edge_to_centre_ratio:.3f}",
+                                 responsive=True, min_height=240)
+        pressure = du.label(units, "pressure")
+        history = hv.Overlay(
+            [hv.Curve((frf.time * 1e3, du.from_si(units, "pressure", frf.drive_stress)), "time", "stress",
+                      label="driving point")]
+            + [hv.Curve((frf.time * 1e3, du.from_si(units, "pressure", frf.carcass_stress[:, k])), "time", "stress",
+                        label=f"carcass node {'ABCD'[k]}") for k in range(frf.carcass_stress.shape[1])]
+        ).opts(hv.opts.Curve(xlabel="time [ms]", ylabel=f"vertical stress [{pressure}]", responsive=True,
+                             min_height=260), hv.opts.Overlay(title="Stress histories (Fig. 4)", legend_position="right"))
+        rod = hv.VLine(frf.rod_frequency, label="rod C/(4H)").opts(color="#ff3b30", line_dash="dashed")
+        magnitude = hv.Overlay(
+            [hv.Curve((frf.frequencies, frf.magnitude[:, k]), "frequency", "magnitude", label=f"node {'ABCD'[k]}")
+             for k in range(frf.magnitude.shape[1])] + [rod]
+        ).opts(hv.opts.Curve(xlabel="frequency [Hz]", ylabel="|FRF| [-]", responsive=True, min_height=240),
+               hv.opts.Overlay(title=f"FRF magnitude (Fig. 5): peak {frf.peak_frequency:.0f} Hz, rod "
+                                     f"{frf.rod_frequency:.0f} Hz"))
+        phase = hv.Overlay(
+            [hv.Curve((frf.frequencies, frf.phase_deg[:, k]), "frequency", "phase", label=f"node {'ABCD'[k]}")
+             for k in range(frf.phase_deg.shape[1])] + [rod]
+        ).opts(hv.opts.Curve(xlabel="frequency [Hz]", ylabel="phase [deg]", responsive=True, min_height=240),
+               hv.opts.Overlay(title="FRF phase (Fig. 6)"))
+        notes = "; ".join(html.escape(n) for n in result["notes"]) or "none"
+        self._plots.objects = [
+            pn.pane.HoloViews(stress_field, linked_axes=False, sizing_mode="stretch_width"),
+            pn.Row(pn.pane.HoloViews(carcass, linked_axes=False, sizing_mode="stretch_width"),
+                   pn.pane.HoloViews(single_curve, linked_axes=False, sizing_mode="stretch_width")),
+            pn.pane.HoloViews(history, linked_axes=False, sizing_mode="stretch_width"),
+            pn.Row(pn.pane.HoloViews(magnitude, linked_axes=False, sizing_mode="stretch_width"),
+                   pn.pane.HoloViews(phase, linked_axes=False, sizing_mode="stretch_width")),
+            pn.pane.Markdown(
+                f"Rib factor **{rib.rib_factor:.3f}** (paper: 0.95 for closely spaced elements, 0.6 for low ribs); "
+                f"edge/centre **{single.edge_to_centre_ratio:.3f}** (paper ~1.25, square edges, no undertread); FRF "
+                f"peak {frf.peak_frequency:.0f} Hz vs rod {frf.rod_frequency:.0f} Hz (resolution "
+                f"{frf.frequency_resolution:.0f} Hz). Solver notes: {notes}.", sizing_mode="stretch_width"),
+        ]
+
+    def __panel__(self):
+        return self._layout
+
+
+class RegionTable(Viewer):
+    """Table of the groove regions (id, area, width, ratio, T) with the ratio editable."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self.table = pn.widgets.Tabulator(self._frame(), show_index=False, height=260, sizing_mode="stretch_width",
+                                          editors={c: None for c in ("id", "area", "width", "T")}, layout="fit_columns")
+        self.table.titles = self.titles()
+        self.table.on_edit(self._edited)
+        state.param.watch(lambda e: self._refresh(), ["tread_result"])
+        state.operating.param.watch(lambda e: self._refresh(), ["units"])
+
+    def _frame(self):
+        result = self.state.tread_result
+        units = _units(self.state)
+        mm = du.label(units, "small_length")
+        columns = ["id", "area", "width", "ratio", "T"]
+        if result is None or result.regions is None:
+            return pd.DataFrame({c: [] for c in columns})
+        rows = [
+            {"id": r.id, "area": round(r.area_m2 / du.factor(units, "small_length") ** 2, 4),
+             "width": round(du.from_si(units, "small_length", r.width_m), 4), "ratio": r.rib_height_ratio,
+             "T": round(r.t, 4)}
+            for r in result.regions.regions
+        ]
+        return pd.DataFrame(rows, columns=columns)
+
+    def titles(self):
+        mm = du.label(_units(self.state), "small_length")
+        return {"id": "id", "area": f"area [{mm}²]", "width": f"width [{mm}]", "ratio": "rib ratio (edit)", "T": "T"}
+
+    def _refresh(self):
+        self.table.param.update(value=self._frame(), titles=self.titles())
+
+    def _edited(self, event):
+        if event.column != "ratio":
+            return
+        region = int(self.table.value.iloc[event.row]["id"])
+        try:
+            ratio = float(event.value)
+        except (TypeError, ValueError):
+            self.state._reject(f"ratio: expected a number in [0, 1], got {event.value!r}")
+            self._refresh()
+            return
+        if not 0 <= ratio <= 1:
+            self.state._reject(f"ratio: must lie in [0, 1], got {ratio:g}")
+            self._refresh()
+            return
+        self.state.set_region_ratio(region, ratio)
+
+    def __panel__(self):
+        return self.table
+
+
+__all__ = ["DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "RegionTable", "SpectraView",
+           "TreadView", "status_html"]

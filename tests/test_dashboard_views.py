@@ -1,0 +1,96 @@
+"""Views without a browser: set view params or fire their streams, check what they draw or do."""
+
+import holoviews as hv
+import numpy as np
+import pytest
+
+from core.units import MILLIMETRE
+from dashboard.state import AppState
+from dashboard.views import DynamicsView, FootprintView, HistoryView, RegionTable, SpectraView, TreadView, status_html
+
+
+@pytest.fixture(scope="module")
+def state():
+    return AppState()
+
+
+def test_tapping_the_tread_image_picks_the_groove_under_the_point(state):
+    view = TreadView(state)
+    view.tap.event(x=40.0, y=15.0)  # mm across, mm along: groove 1 of summer-4rib
+    assert state.selected_region == 1
+    view.tap.event(x=20.0, y=2.0)
+    assert state.selected_region is None
+
+
+def test_tapping_the_p_map_adds_a_probe_at_that_element():
+    state = AppState()
+    view = FootprintView(state)
+    fp = state.footprint_result
+    row, col = 10, 30
+    x = (fp.shape[0] / 2 - row - 0.5) * fp.dx / MILLIMETRE
+    y = (col + 0.5 - fp.shape[1] / 2) * fp.dy / MILLIMETRE
+    view.tap.event(x=y, y=x)  # plot x is lateral, plot y is forward
+    assert state.run.result.setup.probes == ((row, col),)
+    history = HistoryView(state)
+    assert "probe 10,30" in history.param.zones.objects and "probe 10,30" in history.zones
+
+
+def test_the_player_steps_through_the_run(state):
+    view = FootprintView(state)
+    assert view.param.step.bounds == (0, state.run.kinematics.steps - 1)
+    view.step = 100
+    frame = view._p_map(state.run, "SI", 100, False)
+    image = frame if isinstance(frame, hv.Image) else frame.get(0)
+    # dimension_values runs bottom-up; flipped, row 0 (leading edge) is the top row of the frame
+    np.testing.assert_allclose(image.dimension_values(2, flat=False)[::-1], state.run.result.frame(100))
+
+
+def test_every_spectrum_kind_draws(state):
+    view = SpectraView(state)
+    for kind in view.param.kind.objects:
+        for weighted in (False, True):
+            element = view._plot(state.run, "SI", "leading", kind, weighted, "hann", 5)
+            assert isinstance(element, (hv.Overlay, hv.Bars))
+    marks = view.markers(state.run.kinematics.nyquist)
+    assert marks["pitch harmonics"][0] == pytest.approx(state.run.pitch_frequency)
+    assert marks["Nyquist"] == [state.run.kinematics.nyquist]
+
+
+@pytest.mark.filterwarnings(
+    # Panel's Tabulator calls DataFrame.reset_index(inplace=True), deprecated in pandas 3.1; not ours to fix
+    "ignore:The inplace keyword in DataFrame.reset_index is deprecated:pandas.errors.Pandas4Warning"
+)
+def test_region_table_edit_sets_the_ratio_and_rejects_bad_values():
+    state = AppState()
+    table = RegionTable(state)
+    frame = table.table.value
+    assert list(frame.columns) == ["id", "area", "width", "ratio", "T"]
+    assert frame["area"].iloc[0] == pytest.approx(state.tread_result.regions.regions[0].area_m2 / MILLIMETRE**2)
+
+    class Edit:
+        column, row = "ratio", 0
+        value = 0.5
+
+    table._edited(Edit)
+    assert table.table.value["ratio"].iloc[0] == 0.5
+    assert table.table.value["T"].iloc[0] == pytest.approx(state.tread_result.regions.regions[0].t, abs=1e-4)
+    Edit.value = 3.0
+    table._edited(Edit)
+    assert "[0, 1]" in state.last_error and table.table.value["ratio"].iloc[0] == 0.5
+
+
+def test_dynamics_calculator_reproduces_the_papers_example(state):
+    text = DynamicsView(state)._table()
+    assert "55.867 m/s" in text  # the paper: 2,200 in/s (55.9 m/s)
+    for row in ("| Time step t = (L/C)/32 (Eq. 3) | 0.0125 ms |", "| Frequency resolution 1/(N t) | 625 Hz |",
+                "| Nyquist 1/(2t) | 40000 Hz |", "| Spectral lines N/2 | 64 |", "| Rod mode 1: (2n−1)·C/(4h) | 1832.9 Hz |"):
+        assert row in text  # the paper: 0.0125 ms, 625 Hz bands, 40 kHz, 64 lines, 1,833 Hz
+    state.dynamics.units = "US"
+    assert "in/s" in DynamicsView(state)._table()
+    state.dynamics.units = "SI"
+
+
+def test_status_line_carries_the_result(state):
+    html = status_html(state)
+    assert f'data-revision="{state.revision}"' in html
+    assert f'{state.run.dominant_frequency("leading"):.6g}' in html
