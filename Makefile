@@ -3,10 +3,14 @@ VENV   := .venv
 PYTHON := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: test venv chromium
+.PHONY: test serve venv chromium
 
 test: venv chromium
 	$(PYTHON) -m pytest
+
+# The designer's app on http://127.0.0.1:5006 (opens a browser where there is one).
+serve: venv
+	$(VENV)/bin/panel serve dashboard/app.py --address 127.0.0.1 --port 5006 --show
 
 venv: $(STAMP)
 

@@ -84,6 +84,10 @@ _EXPORTS = {
     "rib_analysis": "tread_fe_static",
     "single_block": "tread_fe_static",
     "tread_frf": "tread_fe_dynamic",
+    "Project": "project",
+    "ProjectFile": "project",
+    "load_project": "project",
+    "save_project": "project",
 }
 
 __all__ = ["units", "TreadexError", "TreadexWarning", *_EXPORTS]

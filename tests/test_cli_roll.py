@@ -85,3 +85,24 @@ def test_bad_input_exits_2_with_one_line(tmp_path, args, message):
     assert message in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert "Traceback" not in done.stderr
+
+
+def test_roll_restores_a_project_saved_by_the_app(tmp_path):
+    from core.project import save_project
+    from dashboard.project_io import project_of_state
+    from dashboard.state import AppState
+
+    state = AppState()
+    save_project(tmp_path / "design.treadex.json", project_of_state(state))
+    done = treadex("roll", "--project", tmp_path / "design.treadex.json", "--json")
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    assert out["pattern"] == state.run.tread.name
+    assert out["steps"] == state.run.kinematics.steps
+    assert out["pitch_frequency_hz"] == pytest.approx(state.run.pitch_frequency, rel=1e-12)
+
+
+def test_roll_without_load_or_project_is_refused():
+    done = treadex("roll", "summer-4rib", "--speed-kmh", "80")
+    assert done.returncode == 2
+    assert done.stderr.strip() == "treadex roll: error: load: give --load-n or --load-lbf (or --project)"

@@ -1,7 +1,8 @@
 """Every `$ treadex ...` example in the README runs as written, and every Python snippet runs.
 
 Commands run in order in one scratch folder (a later example may read what an earlier
-one wrote) that sees the repository's pattern library. A command whose shown output
+one wrote) that sees the repository's pattern library and holds ``design.treadex.json``,
+the app's opening design as its *Save project* button writes it. A command whose shown output
 starts with ``treadex ...: error:`` is an example of bad input and must exit with 2.
 """
 
@@ -40,14 +41,19 @@ SNIPPETS = re.findall(r"```python\n(.*?)```", README, flags=re.S)
 
 @pytest.fixture(scope="module")
 def scratch(tmp_path_factory):
+    from core.project import save_project
+    from dashboard.project_io import project_of_state
+    from dashboard.state import AppState
+
     folder = tmp_path_factory.mktemp("readme")
     os.symlink(ROOT / "patterns", folder / "patterns")
+    save_project(folder / "design.treadex.json", project_of_state(AppState()))
     return folder
 
 
 def test_readme_has_examples():
     names = {command.split()[1] for command, _ in COMMANDS}
-    assert {"pressures", "wave-speed", "tread", "footprint", "road", "roll"} <= names
+    assert {"pressures", "wave-speed", "tread", "footprint", "road", "roll", "report"} <= names
 
 
 @pytest.mark.parametrize("command, status", COMMANDS, ids=[c for c, _ in COMMANDS])

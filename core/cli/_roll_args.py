@@ -45,10 +45,13 @@ def add_roll_options(parser):
     bedding.add_argument("--tread-density", type=positive, default=None, help="tread mass density [kg/m³] (default 1148.7)")
     bedding.add_argument("--tread-depth-mm", type=positive, default=None, help="tread depth h [mm] (default 7.62)")
     run = parser.add_argument_group("operating point")
-    load = run.add_mutually_exclusive_group(required=True)
+    run.add_argument("--project", metavar="FILE.treadex.json",
+                     help="restore every setting from a project saved by the app (instead of the options)")
+    # load and speed are required unless --project gives them; checked in rolling_run_from_args
+    load = run.add_mutually_exclusive_group()
     load.add_argument("--load-n", type=positive, help="wheel load [N]")
     load.add_argument("--load-lbf", type=positive, help="wheel load [lbf]")
-    speed = run.add_mutually_exclusive_group(required=True)
+    speed = run.add_mutually_exclusive_group()
     speed.add_argument("--speed-kmh", type=positive, help="rolling speed [km/h]")
     speed.add_argument("--speed-mph", type=positive, help="rolling speed [mph]")
     length = run.add_mutually_exclusive_group()
@@ -73,9 +76,29 @@ def _tread(args):
     return tread_from_args(args).pattern
 
 
+def project_state(path):
+    """The app state restored from a ``.treadex.json`` project (the app owns the settings' meaning)."""
+    from dashboard.project_io import apply_project
+    from dashboard.state import AppState
+
+    from ..project import load_project
+
+    state = AppState(compute=False)
+    if not apply_project(state, load_project(path)):
+        raise TreadexError(state.last_error)
+    return state
+
+
 def rolling_run_from_args(args):
     """Build tread, footprint and road from the options and roll them (a :class:`~core.rolling_setup.RollingRun`)."""
     from ..errors import TreadexWarning
+
+    if args.project:
+        return project_state(args.project).run
+    if args.load_n is None and args.load_lbf is None:
+        raise TreadexError("load: give --load-n or --load-lbf (or --project)")
+    if args.speed_kmh is None and args.speed_mph is None:
+        raise TreadexError("speed: give --speed-kmh or --speed-mph (or --project)")
     from ..kinematics import rolling_kinematics
     from ..rolling_setup import RollingOptions, TreadCompound, simulate_rolling
 
