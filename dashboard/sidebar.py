@@ -49,7 +49,7 @@ def settings_panel(settings, title=None):
 
 
 def _upload(label, accept, callback, css):
-    widget = pn.widgets.FileInput(accept=accept, name=label, sizing_mode="stretch_width", css_classes=[css])
+    widget = pn.widgets.FileInput(accept=accept, label=label, sizing_mode="stretch_width", css_classes=[css])
 
     def received(event):
         if widget.value is not None:
@@ -91,7 +91,7 @@ class AnnotationPanel(Viewer):
         super().__init__(**params)
         self.state = state
         self.edit = RegionEdit()
-        self.apply = pn.widgets.Button(name="Apply ratio", button_type="primary", disabled=True,
+        self.apply = pn.widgets.Button(label="Apply ratio", color="primary", disabled=True,
                                        css_classes=["w-apply-ratio"])
         self.apply.on_click(lambda event: self._apply())
         self.picked = pn.pane.Markdown("Tap a groove on the tread image to pick it.", sizing_mode="stretch_width",
@@ -165,11 +165,11 @@ class ProjectPanel(Viewer):
         super().__init__(**params)
         self.state = state
         self.save = pn.widgets.FileDownload(callback=self._project_bytes, filename="design.treadex.json",
-                                            label="Save project", button_type="success", sizing_mode="stretch_width",
+                                            label="Save project", color="success", sizing_mode="stretch_width",
                                             css_classes=["w-project-save"])
         self.load = _upload("Load project", ".json", self._load, "w-project-load")
         self.report = pn.widgets.FileDownload(callback=self._report_bytes, filename="treadex-report.html",
-                                              label="Download report", button_type="primary",
+                                              label="Download report", color="primary",
                                               sizing_mode="stretch_width", css_classes=["w-report-download"])
         self._layout = pn.Column(self.save, self.load, self.report, sizing_mode="stretch_width")
 

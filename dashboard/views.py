@@ -384,7 +384,7 @@ class MechanicsView(Viewer):
         super().__init__(**params)
         self.state = state
         m = state.mechanics
-        self.solve_button = pn.widgets.Button(name="Solve", button_type="primary", width=120)
+        self.solve_button = pn.widgets.Button(label="Solve", color="primary", width=120)
         self.solve_button.on_click(self._clicked)
         inputs = pn.Param(m, parameters=m.basic_names(), show_name=False)
         advanced = pn.Card(pn.Param(m, parameters=m.advanced_names(), show_name=False), title="Advanced",

@@ -94,3 +94,23 @@ def test_status_line_carries_the_result(state):
     html = status_html(state)
     assert f'data-revision="{state.revision}"' in html
     assert f'{state.run.dominant_frequency("leading"):.6g}' in html
+
+
+def test_mechanics_tab_draws_the_fe_figures():
+    from dashboard.views import MechanicsView
+
+    state = AppState()
+    view = MechanicsView(state)
+    state.mechanics.param.update(element_size=0.5, steps=64)
+    assert state.solve_mechanics()  # the watcher redraws the tab
+    panes = view._plots.objects
+    assert len(panes) == 5
+    carcass = panes[1][0].object
+    rib = state.mechanics_result["rib"]
+    assert f"rib factor {rib.rib_factor:.3f}" in carcass.opts.get().kwargs.get("title", "") or any(
+        f"rib factor {rib.rib_factor:.3f}" in str(el.opts.get().kwargs.get("title", "")) for el in carcass
+    )
+    magnitude = panes[3][0].object
+    rod_lines = [el for el in magnitude if isinstance(el, hv.VLine)]
+    assert rod_lines and rod_lines[0].data == pytest.approx(state.mechanics_result["frf"].rod_frequency)
+    assert f"Rib factor **{rib.rib_factor:.3f}**" in panes[4].object
