@@ -492,6 +492,9 @@ def _is_number(text):
 
 
 def _read_npy(path, unit):
+    with open(path, "rb") as handle:
+        if handle.read(6) != b"\x93NUMPY":  # numpy would take any other file for a pickle
+            raise TreadexError(f"{path}: not a .npy file (no NumPy header)")
     try:
         values = np.load(path, allow_pickle=False)
     except ValueError as exc:

@@ -177,3 +177,36 @@ def test_validation_notes_survive_a_cache_hit():
     state.operating.speed = 90.0
     state.operating.speed = 80.0  # back to a cached run
     assert state.notes == notes
+
+
+def test_an_uploaded_pressure_map_becomes_the_footprint(state):
+    # A CSV grid with all its pressure in the front half: G must follow it (row 0 = leading edge).
+    grid = np.zeros((60, 40))
+    grid[:30, 5:35] = 1.0
+    data = "\n".join(",".join(f"{v:g}" for v in row) for row in grid).encode()
+    assert state.upload_footprint_map("film.csv", data) is True
+    footprint = state.footprint_result
+    assert state.footprint.kind == "measured"
+    assert footprint.g_mean == pytest.approx(1.0, rel=1e-12)
+    assert footprint.cop_x > 0  # pressure ahead of the centre
+    assert state.run.footprint is footprint
+
+
+def test_an_uploaded_road_file_becomes_the_road(state):
+    rng = np.random.default_rng(3)
+    heights_mm = 0.5 * rng.standard_normal((4000, 200))
+    buffer = io.BytesIO()
+    np.save(buffer, heights_mm)
+    before = state.road_result
+    assert state.upload_road_file("scan.npy", buffer.getvalue()) is True
+    assert state.road.kind == "file"
+    road = state.road_result
+    assert road is not before and road.shape[1] >= state.footprint_result.shape[1]
+    assert np.std(road.heights) > 1e-4  # the file's texture, in m
+
+
+def test_a_bad_road_file_keeps_the_previous_road(state):
+    before = state.road_result
+    assert state.upload_road_file("objects.npy", b"not a numpy file") is False
+    assert state.road_result is before
+    assert state.messages[-1].endswith("objects.npy: not a .npy file (no NumPy header)")
