@@ -21,6 +21,27 @@ def as_finite_array(name, value):
     return array
 
 
+def readonly(array):
+    """A read-only float copy of ``array`` (value objects must not change under their users)."""
+    array = np.array(array, dtype=float, copy=True)
+    array.flags.writeable = False
+    return array
+
+
+def read_csv_grid(path):
+    """A header-less numeric CSV grid as a finite float array (at least 2-D).
+
+    Raises TreadexError for a ragged or non-numeric file, no numbers, or a NaN.
+    """
+    try:
+        values = np.loadtxt(path, delimiter=",", ndmin=2, dtype=float)
+    except ValueError as exc:
+        raise TreadexError(f"{path}: CSV is not a numeric grid: {str(exc).splitlines()[0]}") from None
+    if values.size == 0:
+        raise TreadexError(f"{path}: CSV holds no numbers")
+    return as_finite_array(str(path), values)
+
+
 def positive_scalar(name, value, unit=""):
     """``value`` as a finite float > 0."""
     try:

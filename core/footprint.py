@@ -62,12 +62,6 @@ _SUBSAMPLES_Y = 16
 _GAUSS_X = np.polynomial.legendre.leggauss(8)
 
 
-def _readonly(array):
-    array = np.array(array, dtype=float, copy=True)
-    array.flags.writeable = False
-    return array
-
-
 @dataclass(frozen=True, eq=False)  # holds arrays: compare fields explicitly
 class Footprint:
     """A global pressure distribution G on the element grid (row 0 = leading edge).
@@ -89,8 +83,8 @@ class Footprint:
         _checks.same_shape(G=G, fraction=fraction)
         _checks.non_negative("G", G)
         _checks.in_range("fraction", fraction, 0.0, 1.0)
-        object.__setattr__(self, "G", _readonly(G))
-        object.__setattr__(self, "fraction", _readonly(fraction))
+        object.__setattr__(self, "G", _checks.readonly(G))
+        object.__setattr__(self, "fraction", _checks.readonly(fraction))
         object.__setattr__(self, "dx", _checks.positive_scalar("dx", self.dx, "m"))
         object.__setattr__(self, "dy", _checks.positive_scalar("dy", self.dy, "m"))
         object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))

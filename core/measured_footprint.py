@@ -31,13 +31,7 @@ def read_pressure_grid(path):
 
     Raises TreadexError for a ragged or non-numeric file or a NaN.
     """
-    try:
-        values = np.loadtxt(path, delimiter=",", ndmin=2, dtype=float)
-    except ValueError as exc:
-        raise TreadexError(f"{path}: CSV is not a numeric grid: {str(exc).splitlines()[0]}") from None
-    if values.size == 0:
-        raise TreadexError(f"{path}: CSV holds no numbers")
-    return _checks.as_finite_array(str(path), values)
+    return _checks.read_csv_grid(path)
 
 
 def read_pressure_image(path, invert=False):

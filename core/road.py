@@ -50,12 +50,6 @@ class ExtrudedProfileWarning(RoadWarning):
     """A 1-D profile was copied across the width: the road has no lateral texture."""
 
 
-def _readonly(array):
-    array = np.array(array, dtype=float, copy=True)
-    array.flags.writeable = False
-    return array
-
-
 @dataclass(frozen=True, eq=False)  # holds arrays: compare fields explicitly
 class RoadSurface:
     """Road heights on the element grid (row 0 = first road row reached), SI."""
@@ -70,7 +64,7 @@ class RoadSurface:
         heights = _checks.as_finite_array("heights", self.heights)
         if heights.ndim != 2:
             raise TreadexError(f"heights: must be a 2-D [row, column] array, got shape {heights.shape}")
-        object.__setattr__(self, "heights", _readonly(heights))
+        object.__setattr__(self, "heights", _checks.readonly(heights))
         object.__setattr__(self, "dx", _checks.positive_scalar("dx", self.dx, "m"))
         object.__setattr__(self, "dy", _checks.positive_scalar("dy", self.dy, "m"))
         object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))
@@ -440,13 +434,7 @@ def _read_csv(path, unit):
     cells = [c.strip().lower() for c in first.split(",")]
     has_header = all(c and not _is_number(c) for c in cells)  # a mixed row is a broken grid
     if not has_header:
-        try:
-            values = np.loadtxt(path, delimiter=",", ndmin=2, dtype=float)
-        except ValueError as exc:
-            raise TreadexError(f"{path}: CSV is not a numeric grid: {str(exc).splitlines()[0]}") from None
-        if values.size == 0:
-            raise TreadexError(f"{path}: CSV holds no numbers")
-        values = _checks.as_finite_array(str(path), values) * unit
+        values = _checks.read_csv_grid(path) * unit
         return (values[:, 0], None, None) if values.shape[1] == 1 else (values, None, None)
     try:
         table = pd.read_csv(path)
