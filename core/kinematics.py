@@ -131,15 +131,35 @@ def rolling_kinematics(
             f"passage ({patch_rows} rows = {patch_rows * dx * 1e3:.6g} mm)"
         )
     result = RollingKinematics(speed, dx, circumference, steps, int(patch_rows))
-    if result.nyquist < upper_frequency:
-        warnings.warn(
-            f"Nyquist frequency {result.nyquist:.6g} Hz lies below the upper frequency of interest "
-            f"{upper_frequency:g} Hz: refine the element size below {speed / (2 * upper_frequency) * 1e3:.3g} mm "
-            "or lower the speed",
-            TreadexWarning,
-            stacklevel=2,
-        )
+    check_nyquist(result, upper_frequency)
     return result
+
+
+def check_nyquist(kinematics, upper_frequency):
+    """Warn (:class:`TreadexWarning`) when the Nyquist frequency lies below the band of interest.
+
+    Parameters
+    ----------
+    kinematics : RollingKinematics
+        Sampling of the run.
+    upper_frequency : float
+        Upper frequency of interest [Hz].
+
+    Returns
+    -------
+    bool
+        True when the run resolves ``upper_frequency`` [-].
+    """
+    if kinematics.nyquist >= upper_frequency:
+        return True
+    warnings.warn(
+        f"Nyquist frequency {kinematics.nyquist:.6g} Hz lies below the upper frequency of interest "
+        f"{upper_frequency:g} Hz: refine the element size below "
+        f"{kinematics.speed / (2 * upper_frequency) * 1e3:.3g} mm or lower the speed",
+        TreadexWarning,
+        stacklevel=3,
+    )
+    return False
 
 
 def material_tread_rows(steps, patch_rows, circumference_rows, start_row=0):

@@ -12,7 +12,8 @@ and every output is a weighted sum over the patch of the two moving fields
 
 a cross-correlation along the rolling direction, summed over the columns.
 All of them are computed with FFTs for all steps at once (cost ~ (K+n)·m·log per
-weight instead of K·n·m), and frames are built only when asked. The total force
+weight instead of K·n·m); weights that act per column (totals, lateral moments,
+lateral bands, ribs) share one spectrum. Frames are built only when asked. The total force
 is constant by construction (Eq. 5 holds at each step): the excitation lives in
 how the force is distributed — its centre, its moments, and the zone forces.
 """
@@ -115,12 +116,36 @@ def material_fields(setup, kinematics):
     return T, Q
 
 
-def _correlate(weights, field_spectrum, length, steps):
-    """S_W(k) for each patch weight W against one moving field (given as its rfft)."""
+def _per_column_factors(weight, support):
+    """v with ``weight == v[None, :]`` wherever ``support`` holds (a weight that acts per column), else None."""
+    n, m = weight.shape
+    first = np.argmax(support, axis=0)  # first supported row of each column (0 if none)
+    v = np.where(support.any(axis=0), weight[first, np.arange(m)], 0.0)
+    if np.array_equal(np.where(support, weight, 0.0), np.where(support, v[None, :], 0.0)):
+        return v
+    return None
+
+
+def _correlate(weights, kernel, field_spectrum, length, steps):
+    """S_W(k) for every weight ``w·kernel`` against one moving field (given as its rfft).
+
+    Weights that are constant down each supported column of the kernel (ones, the
+    lateral coordinate, lateral bands, ribs) share one kernel spectrum and reduce to a
+    matrix product; the others (row-dependent: x, edge bands) get a spectrum each.
+    """
     out = np.empty((len(weights), steps))
-    for z, weight in enumerate(weights):
-        spectrum = scipy.fft.rfft(weight[::-1], n=length, axis=0, workers=-1)  # rows flipped: r = n−1−i
-        out[z] = scipy.fft.irfft(np.einsum("fm,fm->f", spectrum.conj(), field_spectrum), n=length)[:steps]
+    support = kernel != 0
+    factors = [_per_column_factors(np.broadcast_to(w, kernel.shape), support) for w in weights]
+    columnwise = [z for z, v in enumerate(factors) if v is not None]
+    general = [z for z, v in enumerate(factors) if v is None]
+    if columnwise:
+        kernel_spectrum = scipy.fft.rfft(kernel[::-1], n=length, axis=0, workers=-1)  # rows flipped: r = n−1−i
+        per_column = kernel_spectrum.conj() * field_spectrum  # (frequencies, columns)
+        V = np.array([factors[z] for z in columnwise]).T  # (columns, weights)
+        out[columnwise] = scipy.fft.irfft(per_column @ V, n=length, axis=0, workers=-1)[:steps].T
+    for z in general:
+        spectrum = scipy.fft.rfft((weights[z] * kernel)[::-1], n=length, axis=0, workers=-1)
+        out[z] = scipy.fft.irfft((spectrum.conj() * field_spectrum).sum(axis=1), n=length)[:steps]
     return out
 
 
@@ -172,9 +197,9 @@ def roll(setup, kinematics):
     Y = np.broadcast_to(y[None, :], (n, m))
     masks = [np.asarray(mask, float) for mask in setup.zones.values()]
     base = [ones, X, Y, *masks]
-    on_T = _correlate([w * G for w in base], T_spectrum, length, K)
+    on_T = _correlate(base, G, T_spectrum, length, K)
     inside = setup.contact
-    on_Q = _correlate([w * inside for w in base], Q_spectrum, length, K)
+    on_Q = _correlate(base, inside, Q_spectrum, length, K)
 
     bearing, texture = on_T[0], on_Q[0]
     bad = np.flatnonzero(bearing <= 1e-12 * max(1.0, np.abs(bearing).max()))

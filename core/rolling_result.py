@@ -1,6 +1,7 @@
 """The result of a rolling run: histories, frames on demand, tables and exports."""
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -39,7 +40,7 @@ class RollingResult:
         """Centre of pressure, lateral (t) [m]."""
         return self.rolling_moment / self.total_force
 
-    @property
+    @cached_property
     def equilibrium_error(self):
         """max |Σ P·A − F_t| / F_t over 65 frames spread over the run [-].
 

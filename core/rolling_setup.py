@@ -6,6 +6,7 @@ road heights into the texture pressure R (Winkler bedding, one reference level
 h_ref for the whole run), builds the standard zones, and calls :func:`core.rolling.roll`.
 """
 
+import dataclasses
 import warnings
 from dataclasses import dataclass, field
 
@@ -13,7 +14,7 @@ import numpy as np
 
 from . import _checks
 from .errors import TreadexError, TreadexWarning
-from .kinematics import rolling_kinematics
+from .kinematics import RollingKinematics, check_nyquist, rolling_kinematics
 from .road_pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
 from .rolling import RollingInput, roll
 from .spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
@@ -73,6 +74,7 @@ class RollingRun:
     reference_height: float  #: h_ref used [m]
     lateral_offset: int  #: tread columns left of the patch (centring) [-]
     warnings: tuple = ()  #: what the run warned about (Nyquist, quasi-static limit)
+    upper_frequency: float = 2500.0  #: upper frequency of interest the run was checked against [Hz]
 
     @property
     def kinematics(self):
@@ -100,10 +102,49 @@ class RollingRun:
             raise TreadexError(f"zone: {zone!r} is not one of {sorted(self.result.zone_force)}")
         return amplitude_spectrum(self.result.zone_force[zone], self.kinematics.time_step, window=window, unit="N")
 
+    def at_speed(self, speed):
+        """The same run at another rolling speed: same steps and forces, a new time axis.
+
+        The method is quasi-static (below :attr:`tread_natural_frequency`): the force
+        field at each tread position does not depend on the speed, which only sets the
+        time step dt = dx / V. So the histories of a run of the same rolled distance at
+        ``speed`` are these ones, resampled in time; nothing is rolled again. The
+        Nyquist and quasi-static checks are made again (warnings as in
+        :func:`simulate_rolling`).
+
+        Parameters
+        ----------
+        speed : float
+            Rolling speed V [m/s].
+
+        Returns
+        -------
+        RollingRun
+        """
+        old = self.kinematics
+        kinematics = RollingKinematics(_checks.positive_scalar("speed", speed, "m/s"), old.element_length,
+                                       old.circumference, old.steps, old.patch_rows)
+        caught = _sampling_warnings(kinematics, self.upper_frequency, self.compound)
+        result = dataclasses.replace(self.result, kinematics=kinematics)
+        if "equilibrium_error" in vars(self.result):  # speed-independent: keep the checked value
+            vars(result)["equilibrium_error"] = self.result.equilibrium_error
+        return dataclasses.replace(self, result=result, warnings=caught)
+
     def dominant_frequency(self, zone="leading"):
         """Frequency of the largest non-DC peak of a zone's amplitude spectrum [Hz]."""
         s = self.spectrum(zone)
         return float(s.frequency[1 + int(np.argmax(s.values[1:]))])
+
+
+def _sampling_warnings(kinematics, upper_frequency, compound):
+    """Warn about the Nyquist frequency and the quasi-static limit; the messages as a tuple."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", TreadexWarning)
+        check_nyquist(kinematics, upper_frequency)
+        check_quasi_static(upper_frequency, compound.natural_frequency)
+    for warning in caught:
+        warnings.warn(warning.message, TreadexWarning, stacklevel=3)
+    return tuple(str(w.message) for w in caught)
 
 
 def _same_grid(tread, footprint, road):
@@ -185,14 +226,11 @@ def simulate_rolling(
         revolutions = 1.0
     _same_grid(tread, footprint, road)
     n, m = footprint.shape
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", TreadexWarning)
-        kinematics = rolling_kinematics(
-            speed, footprint.dx, tread.circumferential_length, n, revolutions, distance, duration, options.upper_frequency
-        )
-        check_quasi_static(options.upper_frequency, compound.natural_frequency)
-    for warning in caught:
-        warnings.warn(warning.message, TreadexWarning, stacklevel=2)
+    kinematics = rolling_kinematics(
+        speed, footprint.dx, tread.circumferential_length, n, revolutions, distance, duration,
+        upper_frequency=0.0,  # the Nyquist check comes below, with the quasi-static one
+    )
+    caught = _sampling_warnings(kinematics, options.upper_frequency, compound)
     offset, tread_cols = _centred_columns(tread.shape[1], m, "tread band", tread.dy)
     _, road_cols = _centred_columns(road.shape[1], m, "road", road.dy)
     rows = kinematics.road_rows_needed
@@ -220,5 +258,5 @@ def simulate_rolling(
         raise TreadexError(f"{exc} (k = {k / 1e9:.4g} N/mm³, h_ref percentile {options.reference_percentile:g})") from None
     return RollingRun(
         result=result, tread=tread, footprint=footprint, road=road, compound=compound, stiffness=k,
-        reference_height=h_ref, lateral_offset=offset, warnings=tuple(str(w.message) for w in caught),
+        reference_height=h_ref, lateral_offset=offset, warnings=caught, upper_frequency=options.upper_frequency,
     )

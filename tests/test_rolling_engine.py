@@ -50,7 +50,9 @@ def rolling_cases(draw):
     probes = tuple((int(rng.integers(0, n)), int(rng.integers(0, m))) for _ in range(3))
     setup = RollingInput(
         G=G, T_band=T, IT_band=IT, R_road=R, load=1.0, dx=DX, dy=2e-3,
-        zones=standard_zones(G, 1, min(2, m)), probes=probes, start_row=draw(st.integers(0, n_c - 1)),
+        zones={**standard_zones(G, 1, min(2, m)),  # per-column (bands, rib) and row-dependent (edges, random) zones
+               "rib": (np.arange(m) < max(1, m // 2))[None, :] & (G > 0), "random": rng.random((n, m)) < 0.5},
+        probes=probes, start_row=draw(st.integers(0, n_c - 1)),
         contact=contact,
     )
     return setup, rolling_kinematics(10.0, DX, n_c * DX, n, distance=steps * DX, upper_frequency=1.0)

@@ -145,3 +145,35 @@ def test_centre_of_pressure_follows_the_footprint_orientation():
     np.testing.assert_allclose(run.result.cop_x, footprint.cop_x, rtol=1e-9)
     assert footprint.cop_x == pytest.approx(0.03 * 0.14, rel=0.01) and run.result.cop_x.min() > 0
     assert run.result.zone_force["leading"].mean() > run.result.zone_force["trailing"].mean()
+
+
+def test_a_run_at_another_speed_equals_rolling_again():
+    tread = single_pitch_tread()
+    footprint = parametric_footprint(0.12, 0.12, tread.dx, tread.dy)
+    road = random_road(1.2, 0.124, tread.dx, mpd=0.8e-3, seed=5)
+    options = RollingOptions(upper_frequency=1000, probes=((40, 30),))
+    slow = simulate_rolling(tread, footprint, road, 3000.0, 30 / 3.6, options=options)
+    fast = simulate_rolling(tread, footprint, road, 3000.0, 90 / 3.6, options=options)
+    retimed = slow.at_speed(90 / 3.6)
+    assert retimed.kinematics == fast.kinematics
+    assert np.allclose(retimed.result.time, fast.result.time, rtol=1e-14, atol=0)
+    for name in ("p_avg", "pitching_moment", "rolling_moment", "probe_force"):
+        assert np.allclose(getattr(retimed.result, name), getattr(fast.result, name), rtol=1e-12, atol=0)
+    for zone, force in fast.result.zone_force.items():
+        assert np.allclose(retimed.result.zone_force[zone], force, rtol=1e-12, atol=0)
+    assert retimed.dominant_frequency() == pytest.approx(3 * slow.dominant_frequency(), rel=1e-12)
+    assert retimed.result.equilibrium_error == pytest.approx(fast.result.equilibrium_error, abs=1e-12)
+    assert slow.kinematics.speed == pytest.approx(30 / 3.6)  # the original is left as it was
+
+
+def test_a_faster_retimed_run_warns_about_nyquist_like_a_new_run():
+    tread = single_pitch_tread(dx=5e-3, pitch_rows=10, pitches=20, cols=24)
+    footprint = parametric_footprint(0.12, 0.12, tread.dx, tread.dy)
+    road = smooth_road(1.2, 0.13, tread.dx)
+    run = simulate_rolling(tread, footprint, road, 3000.0, 10.0, options=RollingOptions(upper_frequency=1000))
+    assert run.warnings == ()
+    with pytest.warns(TreadexWarning, match="Nyquist frequency 500 Hz lies below") as caught:
+        retimed = run.at_speed(5.0)
+    assert retimed.warnings == tuple(str(w.message) for w in caught)
+    with pytest.raises(TreadexError, match="speed: must be .*-1"):
+        run.at_speed(-1.0)
