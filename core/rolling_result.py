@@ -48,7 +48,7 @@ class RollingResult:
         the FFT sums that gave P_avg, so this checks Eq. 5 rather than restating it.
         """
         steps = np.unique(np.linspace(0, self.kinematics.steps - 1, 65).round().astype(int))
-        totals = np.array([self.frame(k).sum() for k in steps]) * self.setup.area
+        totals = self._frames_at(steps).sum(axis=(1, 2)) * self.setup.area
         return float(np.max(np.abs(totals - self.setup.load)) / self.setup.load)
 
     def _check_step(self, step):
@@ -63,18 +63,21 @@ class RollingResult:
 
     def frames(self, start, stop):
         """Pressure frames of steps start … stop−1 [Pa], shape (stop−start, n, m)."""
-        from .kinematics import material_tread_rows
-
         start = self._check_step(start)
         stop = self._check_step(stop - 1) + 1
+        _checks.grid_size(f"frames {start}-{stop}", stop - start, self.setup.G.size)
+        return self._frames_at(np.arange(start, stop))
+
+    def _frames_at(self, steps):
+        """Frames of the given (checked) steps by direct slicing of the moving fields [Pa]."""
+        from .kinematics import material_tread_rows
+
         s = self.setup
         n = s.G.shape[0]
-        _checks.grid_size(f"frames {start}-{stop}", stop - start, s.G.size)
         tread_rows = material_tread_rows(self.kinematics.steps, n, s.T_band.shape[0], s.start_row)
-        k = np.arange(start, stop)[:, None]
-        material = k - np.arange(n)[None, :] + n - 1  # (steps, n)
+        material = steps[:, None] - np.arange(n)[None, :] + n - 1  # (steps, n)
         rows = tread_rows[material]
-        return s.G * s.T_band[rows] * self.p_avg[start:stop, None, None] + s.contact * s.R_road[material] * s.IT_band[rows]
+        return s.G * s.T_band[rows] * self.p_avg[steps, None, None] + s.contact * s.R_road[material] * s.IT_band[rows]
 
     def to_dataframe(self):
         """One row per step: time, P_avg, total force, CoP, moments, zones and probes (SI)."""

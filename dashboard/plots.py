@@ -136,23 +136,33 @@ def histories(run, units, names):
     ).opts(title="Zone and probe force histories", legend_position="right", framewise=True)
 
 
-def global_histories(run, units):
-    """P_avg, centre of pressure and moments against time."""
+GLOBAL_HISTORIES = ("p_avg", "cop", "moments")
+
+
+def global_history(run, units, which):
+    """One of the run's global histories against time: ``"p_avg"``, ``"cop"`` or ``"moments"``."""
     r = run.result
     t = r.time
-    p = hv.Curve((t, du.from_si(units, "pressure", r.p_avg)), "time", "P_avg").opts(
-        ylabel=f"P_avg [{du.label(units, 'pressure')}]", title="Average pressure P_avg (Eq. 8)")
-    cop = (hv.Curve((t, _len(units, r.cop_x)), "time", "CoP", label="CoP x (forward)")
-           * hv.Curve((t, _len(units, r.cop_y)), "time", "CoP", label="CoP y (lateral)")).opts(
-        title="Centre of pressure")
-    cop = cop.opts(hv.opts.Curve(ylabel=f"CoP [{_mm(units)}]"))
-    moment = du.label(units, "moment")
-    moments = (hv.Curve((t, du.from_si(units, "moment", r.pitching_moment)), "time", "moment", label="pitching")
-               * hv.Curve((t, du.from_si(units, "moment", r.rolling_moment)), "time", "moment", label="rolling")).opts(
-        title="Moments about the patch centre")
-    moments = moments.opts(hv.opts.Curve(ylabel=f"moment [{moment}]"))
-    opts = hv.opts.Curve(xlabel="time [s]", responsive=True, min_height=220, tools=["hover"], framewise=True)
-    return (p + cop + moments).opts(opts).cols(1)
+    curve_opts = hv.opts.Curve(xlabel="time [s]", responsive=True, min_height=220, tools=["hover"], framewise=True)
+    if which == "p_avg":
+        return hv.Curve((t, du.from_si(units, "pressure", r.p_avg)), "time", "P_avg").opts(curve_opts).opts(
+            ylabel=f"P_avg [{du.label(units, 'pressure')}]", title="Average pressure P_avg (Eq. 8)")
+    if which == "cop":
+        cop = (hv.Curve((t, _len(units, r.cop_x)), "time", "CoP", label="CoP x (forward)")
+               * hv.Curve((t, _len(units, r.cop_y)), "time", "CoP", label="CoP y (lateral)"))
+        return cop.opts(curve_opts, hv.opts.Curve(ylabel=f"CoP [{_mm(units)}]")).opts(title="Centre of pressure")
+    if which == "moments":
+        moments = (hv.Curve((t, du.from_si(units, "moment", r.pitching_moment)), "time", "moment", label="pitching")
+                   * hv.Curve((t, du.from_si(units, "moment", r.rolling_moment)), "time", "moment", label="rolling"))
+        return moments.opts(curve_opts, hv.opts.Curve(ylabel=f"moment [{du.label(units, 'moment')}]")).opts(
+            title="Moments about the patch centre")
+    raise ValueError(f"which: expected one of {GLOBAL_HISTORIES}, got {which!r}")
+
+
+def global_histories(run, units):
+    """P_avg, centre of pressure and moments against time, one above the other."""
+    p, cop, moments = (global_history(run, units, which) for which in GLOBAL_HISTORIES)
+    return (p + cop + moments).cols(1)
 
 
 def spectrum_plot(frequency, values, ylabel, title, markers, logy=True, xlabel="frequency [Hz]"):

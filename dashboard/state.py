@@ -156,7 +156,7 @@ class AppState(param.Parameterized):
         self.image = UploadedFile()
         self.footprint_map = UploadedFile()
         self.road_file = UploadedFile()
-        self.caches = {name: StageCache() for name in ("tread", "footprint", "road", "run")}
+        self.caches = {name: StageCache() for name in ("tread", "footprint", "road", "run", "timing")}
         self._holding = 0
         self._good = None
         self._warned = set()
@@ -344,7 +344,8 @@ class AppState(param.Parameterized):
             tread_key, tread = self._tread_stage()
             footprint_key, footprint = self._footprint_stage(tread.pattern)
             road_key, road = self._road_stage(tread.pattern, footprint)
-            run_key, run = self._run_stage((tread_key, footprint_key, road_key), tread.pattern, footprint, road)
+            (rolled_key, rolled), (timed_key, run) = self._run_stage(
+                (tread_key, footprint_key, road_key), tread.pattern, footprint, road)
         except TreadexError as exc:
             message = str(exc).splitlines()[0]
             if self._good is not None:
@@ -352,8 +353,10 @@ class AppState(param.Parameterized):
             return self._reject(message)
         finally:
             self.busy = False
-        keys = zip(("tread", "footprint", "road", "run"), (tread_key, footprint_key, road_key, run_key))
-        notes = sorted({note for stage, key in keys for note in self.caches[stage].notes(key)})
+        keys = zip(("tread", "footprint", "road", "timing"), (tread_key, footprint_key, road_key, timed_key))
+        notes = {note for stage, key in keys for note in self.caches[stage].notes(key)}
+        notes |= set(self.caches["run"].notes(rolled_key)) - set(rolled.warnings)  # sampling: see the timing stage
+        notes = sorted(notes)
         for note in notes:
             if note not in self._warned:  # each distinct warning is shown once per session
                 self._warned.add(note)
@@ -451,7 +454,7 @@ class AppState(param.Parameterized):
 
         o = self.operating.si()
         kinematics = rolling_kinematics(o["speed"], tread.dx, tread.circumferential_length, footprint.shape[0],
-                                        o["revolutions"])
+                                        o["revolutions"], upper_frequency=0.0)  # sizes only: the run checks sampling
         return (kinematics.road_rows_needed + 2) * tread.dx, (footprint.shape[1] + 2) * tread.dy
 
     def _road_stage(self, tread, footprint):
@@ -495,6 +498,7 @@ class AppState(param.Parameterized):
         return TreadCompound(modulus=o["modulus"], density=o["density"], depth=o["tread_depth"])
 
     def _run_stage(self, upstream, tread, footprint, road):
+        """(key, run as rolled) and (key, run at the current speed)."""
         from core.rolling_setup import RollingOptions, simulate_rolling
 
         o = self.operating.si()
@@ -505,11 +509,14 @@ class AppState(param.Parameterized):
             stiffness=None if r["auto_stiffness"] else r["stiffness"],
             reference_percentile=r["reference_percentile"],
         )
-        key = stage_key("run", upstream, o, r["auto_stiffness"], r["stiffness"],
-                        r["reference_percentile"])
-        return key, self.caches["run"].get(key, lambda: simulate_rolling(
+        positions = {name: value for name, value in o.items() if name != "speed"}
+        key = stage_key("run", upstream, positions, r["auto_stiffness"], r["stiffness"], r["reference_percentile"])
+        rolled = self.caches["run"].get(key, lambda: simulate_rolling(
             tread, footprint, road, o["load"], o["speed"], revolutions=o["revolutions"],
             compound=self.compound(), options=options))
+        # a speed change only re-times the run (quasi-static method): no rolling again
+        timed_key = stage_key("timing", key, o["speed"])
+        return (key, rolled), (timed_key, self.caches["timing"].get(timed_key, lambda: rolled.at_speed(o["speed"])))
 
     # ------------------------------------------------------------------ tread mechanics (issue 7)
     def section(self):

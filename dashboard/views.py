@@ -216,9 +216,12 @@ class HistoryView(Viewer):
         chooser = pn.widgets.MultiChoice.from_param(self.param.zones, sizing_mode="stretch_width")
         units = state.operating.param.units
         zone_plot = hv.DynamicMap(pn.bind(self._zones, state.param.run, units, self.param.zones))
-        global_plot = pn.bind(self._globals, state.param.run, units)  # a layout: re-rendered (DynamicMaps hold one element)
+        # one DynamicMap per plot: drawn only while the tab shows, updated in place
+        global_plots = [hv.DynamicMap(pn.bind(self._global, state.param.run, units, which))
+                        for which in plots.GLOBAL_HISTORIES]
         self._layout = pn.Column(chooser, pn.pane.HoloViews(zone_plot, linked_axes=False, sizing_mode="stretch_width", min_height=300),
-                                 pn.pane.HoloViews(global_plot, linked_axes=False, sizing_mode="stretch_width"),
+                                 *(pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width",
+                                                     min_height=240) for plot in global_plots),
                                  sizing_mode="stretch_width")
 
     def _names(self):
@@ -240,8 +243,8 @@ class HistoryView(Viewer):
     def _zones(self, run, units, zones):
         return plots.histories(self.state.run, _units(self.state), zones)
 
-    def _globals(self, run, units):
-        return plots.global_histories(self.state.run, _units(self.state))
+    def _global(self, run, units, which):
+        return plots.global_history(self.state.run, _units(self.state), which)
 
     def __panel__(self):
         return self._layout

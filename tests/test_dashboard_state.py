@@ -45,16 +45,21 @@ def test_opens_on_the_library_pattern_with_every_stage_computed(shared):
     assert shared.revision == 1 and shared.last_error == ""
 
 
-def test_speed_change_rolls_again_without_rebuilding_the_tread(state):
+def test_speed_change_re_times_the_run_without_rolling_again(state):
     peak = state.run.dominant_frequency("leading")
+    forces = state.run.result.zone_force["leading"]
     misses = {k: c.misses for k, c in state.caches.items()}
     state.operating.speed = 120.0
-    assert state.caches["tread"].misses == misses["tread"]
-    assert state.caches["footprint"].misses == misses["footprint"]
-    assert state.caches["road"].misses == misses["road"]
-    assert state.caches["run"].misses == misses["run"] + 1
+    for stage in ("tread", "footprint", "road", "run"):
+        assert state.caches[stage].misses == misses[stage], stage
+    assert state.caches["timing"].misses == misses["timing"] + 1
+    assert state.run.kinematics.speed == pytest.approx(120 * KMH)
+    assert state.run.result.zone_force["leading"] is forces  # same forces per position, a new time axis
     # one element per step: dt = dx/V, so every frequency scales with the speed
     assert state.run.dominant_frequency("leading") == pytest.approx(peak * 120 / 80)
+    state.operating.load = 5000.0  # a new load rolls again, at the current speed
+    assert state.caches["run"].misses == misses["run"] + 1
+    assert state.run.kinematics.speed == pytest.approx(120 * KMH)
 
 
 def test_road_seed_rebuilds_only_the_road_and_the_run(state):
@@ -177,6 +182,19 @@ def test_validation_notes_survive_a_cache_hit():
     state.operating.speed = 90.0
     state.operating.speed = 80.0  # back to a cached run
     assert state.notes == notes
+
+
+def test_the_nyquist_note_follows_the_speed_of_a_re_timed_run(state):
+    assert not any("Nyquist" in n for n in state.notes)
+    state.operating.speed = 8.0  # dt = 1 mm / (8 km/h): Nyquist 1.1 kHz, below the 2.5 kHz band
+    nyquist = 8 * KMH / (2 * state.tread_result.pattern.dx)
+    assert [n for n in state.notes if "Nyquist" in n] == [
+        f"Nyquist frequency {nyquist:.6g} Hz lies below the upper frequency of interest 2500 Hz: refine the element "
+        f"size below {8 * KMH / 5000 * 1e3:.3g} mm or lower the speed"]
+    assert state.caches["run"].misses == 1  # re-timed, not rolled again
+    state.operating.speed = 80.0
+    assert not any("Nyquist" in n for n in state.notes)
+    assert any("quasi-static" in n for n in state.notes)
 
 
 def test_an_uploaded_pressure_map_becomes_the_footprint(state):

@@ -114,3 +114,29 @@ def test_mechanics_tab_draws_the_fe_figures():
     rod_lines = [el for el in magnitude if isinstance(el, hv.VLine)]
     assert rod_lines and rod_lines[0].data == pytest.approx(state.mechanics_result["frf"].rod_frequency)
     assert f"Rib factor **{rib.rib_factor:.3f}**" in panes[4].object
+
+
+@pytest.mark.parametrize("units", ["SI", "US"])
+def test_global_histories_draw_the_run_in_display_units(state, units):
+    from dashboard import plots
+    from dashboard import units as du
+
+    result = state.run.result
+    p_avg = plots.global_history(state.run, units, "p_avg")
+    np.testing.assert_allclose(p_avg.dimension_values(1), du.from_si(units, "pressure", result.p_avg))
+    np.testing.assert_allclose(p_avg.dimension_values(0), result.time)
+    cop = plots.global_history(state.run, units, "cop")
+    np.testing.assert_allclose(cop.get(0).dimension_values(1), du.from_si(units, "small_length", result.cop_x))
+    moments = plots.global_history(state.run, units, "moments")
+    np.testing.assert_allclose(moments.get(1).dimension_values(1), du.from_si(units, "moment", result.rolling_moment))
+    assert du.label(units, "moment") in hv.Store.lookup_options("bokeh", moments.get(1), "plot").kwargs["ylabel"]
+
+
+def test_the_history_tab_holds_one_dynamic_plot_per_history(state):
+    import panel as pn
+
+    view = HistoryView(state)
+    panes = [o for o in view.__panel__().objects if isinstance(o, pn.pane.HoloViews)]
+    assert len(panes) == 4 and all(isinstance(p.object, hv.DynamicMap) for p in panes)  # zones + P_avg, CoP, moments
+    titles = [hv.Store.lookup_options("bokeh", p.object[()], "plot").kwargs.get("title") for p in panes[1:]]
+    assert titles == ["Average pressure P_avg (Eq. 8)", "Centre of pressure", "Moments about the patch centre"]
