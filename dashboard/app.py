@@ -8,9 +8,9 @@ import holoviews as hv
 import panel as pn
 
 from dashboard.sidebar import AnnotationPanel, FootprintPanel, OperatingPanel, ProjectPanel, RoadPanel, TreadPanel
-from dashboard.report import validation_notes
 from dashboard.state import AppState
-from dashboard.views import DynamicsView, FootprintView, HistoryView, MechanicsView, SpectraView, TreadView, status_html
+from dashboard.views import (DynamicsView, FootprintView, HistoryView, MechanicsView, ReportView, SpectraView,
+                             TreadView, status_html)
 
 TITLE = "treadex — tread-pattern excitation"
 
@@ -29,23 +29,23 @@ def create_app(pattern=None):
     hv.extension("bokeh", logo=False)
     state = AppState(notify=_notifier("error"), warn=_notifier("warning"), pattern=pattern,
                      batch=lambda: pn.io.hold(freeze=True))
-    mechanics = MechanicsView(state)
-    report_note = pn.pane.Markdown(
-        "### Report\nThe **Download report** button (sidebar, *Project*) writes one self-contained HTML file: "
-        "the parameters, tread maps, heatmaps, histories, spectra (interactive Bokeh) and validation notes. "
-        "It opens offline. The same report comes headless from `treadex report … --out report.html`.")
-    tabs = pn.Tabs(
-        ("Tread", TreadView(state)),
-        ("Footprint", FootprintView(state)),
-        ("Time histories", HistoryView(state)),
-        ("Spectra", SpectraView(state)),
-        ("Tread dynamics", DynamicsView(state)),
-        ("Tread mechanics", mechanics),
-        ("Report", pn.Column(report_note, pn.pane.HTML(pn.bind(
-            lambda revision: "<h4>Validation notes</h4>" + validation_notes(state.run, state.notes),
-            state.param.revision), sizing_mode="stretch_width"))),
-        dynamic=True, sizing_mode="stretch_width",
-    )
+    views = {
+        "Tread": TreadView(state),
+        "Footprint": FootprintView(state),
+        "Time histories": HistoryView(state),
+        "Spectra": SpectraView(state),
+        "Tread dynamics": DynamicsView(state),
+        "Tread mechanics": MechanicsView(state),
+        "Report": ReportView(state),
+    }
+    tabs = pn.Tabs(*views.items(), dynamic=True, sizing_mode="stretch_width")
+
+    def show_active(event=None):
+        for index, view in enumerate(views.values()):
+            view.shown = index == tabs.active
+
+    tabs.param.watch(show_active, "active")  # after the Tabs' own watcher: the shown tab is rendered first
+    show_active()
     status = pn.pane.HTML(pn.bind(lambda revision, error: status_html(state), state.param.revision,
                                   state.param.last_error), sizing_mode="stretch_width", height=30)  # fixed: no re-layout
     sidebar = [
@@ -57,7 +57,7 @@ def create_app(pattern=None):
         pn.Card(ProjectPanel(state), title="Project", sizing_mode="stretch_width"),
     ]
     template = pn.template.BootstrapTemplate(title=TITLE, sidebar=sidebar, main=[status, tabs], sidebar_width=380)
-    pn.state.onload(mechanics.solve)
+    pn.state.onload(views["Tread mechanics"].solve)
     template.state = state  # for tests and the benchmark
     return template
 

@@ -8,6 +8,11 @@ Orientation (the core's conventions, see the contract):
 * tread maps: the vertical axis is the distance along the band from image row 0,
   increasing downwards (``invert_yaxis``), so image row 0 — which enters the patch
   first — is at the top, as in the image file.
+
+Sizing: maps have a fixed size at their physical aspect, curves stretch in width at
+a fixed height. HoloViews recomputes the sizing mode on every update, so the panes
+leave it to the plot: a pane's own sizing mode would hold only until the first
+update and then flip, re-laying out the page.
 """
 
 import holoviews as hv
@@ -37,8 +42,8 @@ def patch_bounds(shape, dx, dy, units):
     return (-half_y, -half_x, half_y, half_x)
 
 
-def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None):
-    """A patch map (row 0 = leading edge at the top) with its colour bar in ``clabel``."""
+def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None, height=360):
+    """A patch map (row 0 = leading edge at the top) with its colour bar in ``clabel``, ``height`` px tall."""
     unit = _mm(units)
     image = hv.Image(
         np.asarray(array, float), bounds=patch_bounds(np.shape(array), dx, dy, units),
@@ -46,8 +51,7 @@ def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None):
         vdims=[hv.Dimension("value", label=clabel)],
     )
     opts = dict(cmap=cmap, colorbar=True, title=f"{title} · leading edge at the top", tools=["hover", "tap"],
-                aspect="equal", responsive=True,
-                min_height=320, clabel=clabel, framewise=True)
+                aspect="equal", frame_height=height, clabel=clabel, framewise=True)
     if clim is not None:
         opts["clim"] = clim
     return image.opts(**opts)
@@ -64,8 +68,8 @@ def patch_cell(x, y, shape, dx, dy, units):
     return None
 
 
-def band_image(array, dx, dy, units, title, clabel, cmap="gray", clim=(0, 1)):
-    """A tread-band map: row 0 (enters the patch first) at the top, axis = distance along the band."""
+def band_image(array, dx, dy, units, title, clabel, cmap="gray", clim=(0, 1), width=320):
+    """A tread-band map: row 0 (enters the patch first) at the top, axis = distance along the band; ``width`` px."""
     array = np.asarray(array, float)
     rows, cols = array.shape
     unit = _mm(units)
@@ -77,7 +81,7 @@ def band_image(array, dx, dy, units, title, clabel, cmap="gray", clim=(0, 1)):
     )
     aspect = band_aspect(rows, cols, dx, dy)
     return image.opts(cmap=cmap, clim=clim, colorbar=True, title=title, invert_yaxis=True, tools=["hover"],
-                      responsive=True, aspect=aspect, framewise=True)
+                      frame_width=width, aspect=aspect, framewise=True)
 
 
 def band_aspect(rows, cols, dx, dy):
@@ -94,8 +98,9 @@ def tread_image(result, units, selected=None):
     step = _stride(result.pixel_t.shape)
     px_x, px_y = result.pixel_size
     t = result.pixel_t[::step, ::step]
+    width = 780  # the plot frame across the main area
     layers = [band_image(t, px_x * step, px_y * step, units, "Tread image: T per pixel, outlines, region ids",
-                         "T [-]", cmap="gray").opts(tools=["hover", "tap"])]
+                         "T [-]", cmap="gray", width=width).opts(tools=["hover", "tap"])]
     if result.regions is not None and len(result.regions):
         labels = result.regions.labels[::step, ::step]
         edge = np.zeros(labels.shape, bool)
@@ -103,11 +108,11 @@ def tread_image(result, units, selected=None):
         edge[:, :-1] |= labels[:, :-1] != labels[:, 1:]
         outline = np.where(edge, 1.0, np.nan)
         layers.append(band_image(outline, px_x * step, px_y * step, units, "", "outline", cmap=["#ff3b30"],
-                                 clim=(0, 1)).opts(colorbar=False, alpha=0.9, tools=[]))
+                                 clim=(0, 1), width=width).opts(colorbar=False, alpha=0.9, tools=[]))
         if selected is not None and 1 <= selected <= len(result.regions):
             pick = np.where(labels == selected, 1.0, np.nan)
             layers.append(band_image(pick, px_x * step, px_y * step, units, "", "picked", cmap=["#ff9500"],
-                                     clim=(0, 1)).opts(colorbar=False, alpha=0.6, tools=[]))
+                                     clim=(0, 1), width=width).opts(colorbar=False, alpha=0.6, tools=[]))
         points = [(_len(units, r.point_m[1]), _len(units, r.point_m[0]), str(r.id)) for r in result.regions.regions]
         layers.append(hv.Labels(points, kdims=["across", "along"], vdims=["id"]).opts(
             text_color="#0a84ff", text_font_size="10pt"))
@@ -131,7 +136,7 @@ def histories(run, units, names):
     if not curves:
         curves = [hv.Curve([], "time", "force")]
     return hv.Overlay(curves).opts(
-        hv.opts.Curve(xlabel="time [s]", ylabel=f"zone force [{force}]", responsive=True, min_height=280,
+        hv.opts.Curve(xlabel="time [s]", ylabel=f"zone force [{force}]", responsive=True, height=280,
                       tools=["hover"]),
     ).opts(title="Zone and probe force histories", legend_position="right", framewise=True)
 
@@ -143,7 +148,7 @@ def global_history(run, units, which):
     """One of the run's global histories against time: ``"p_avg"``, ``"cop"`` or ``"moments"``."""
     r = run.result
     t = r.time
-    curve_opts = hv.opts.Curve(xlabel="time [s]", responsive=True, min_height=220, tools=["hover"], framewise=True)
+    curve_opts = hv.opts.Curve(xlabel="time [s]", responsive=True, height=220, tools=["hover"], framewise=True)
     if which == "p_avg":
         return hv.Curve((t, du.from_si(units, "pressure", r.p_avg)), "time", "P_avg").opts(curve_opts).opts(
             ylabel=f"P_avg [{du.label(units, 'pressure')}]", title="Average pressure P_avg (Eq. 8)")
@@ -169,7 +174,7 @@ def spectrum_plot(frequency, values, ylabel, title, markers, logy=True, xlabel="
     """A spectrum on log axes with labelled vertical markers {label: [frequencies]}."""
     keep = frequency > 0
     curve = hv.Curve((frequency[keep], values[keep]), "frequency", "value", label="spectrum").opts(
-        logx=True, logy=logy, xlabel=xlabel, ylabel=ylabel, responsive=True, min_height=360, tools=["hover"],
+        logx=True, logy=logy, xlabel=xlabel, ylabel=ylabel, responsive=True, height=360, tools=["hover"],
         title=title, framewise=True)
     colours = {"pitch harmonics": "#ff9500", "tread natural frequency (quasi-static limit)": "#ff3b30",
                "Nyquist": "#8e8e93"}
@@ -188,7 +193,7 @@ def band_levels_plot(levels, title):
     centres = [f"{c:g}" for c in levels.centre[finite]]
     unit = f" re {levels.reference:g} {levels.unit}" if levels.unit else ""
     return hv.Bars((centres, levels.level_db[finite]), "band [Hz]", "level").opts(
-        ylabel=f"{levels.weighting}-weighted level [dB{unit}]", xrotation=60, responsive=True, min_height=360,
+        ylabel=f"{levels.weighting}-weighted level [dB{unit}]", xrotation=60, responsive=True, height=360,
         title=title, tools=["hover"], framewise=True)
 
 

@@ -1,7 +1,8 @@
 """Sidebar sections: one :class:`panel.viewable.Viewer` each, widgets made from the settings' params.
 
 Basic settings show at once; advanced ones (precedence >= ``ADVANCED``) sit in a
-collapsed card. Sliders are throttled: the core runs when the slider is released.
+collapsed card. Sliders are throttled: the core runs when the slider is released
+(or on Enter in its box). Widgets follow the SI/US switch (:mod:`dashboard.forms`).
 """
 
 import io
@@ -12,39 +13,18 @@ from panel.viewable import Viewer
 
 from core.errors import TreadexError
 
+from .forms import SettingsForm
 from .state import MAX_UPLOAD_BYTES
 from .views import RegionTable
 
 
-def _widgets(settings, names):
-    """Editable, throttled sliders for numbers: drag (runs on release) or type an exact value."""
-    spec = {}
-    for name in names:
-        p = settings.param[name]
-        css = {"css_classes": [widget_class(settings, name)]}
-        if isinstance(p, param.Integer):
-            spec[name] = {"type": pn.widgets.EditableIntSlider, "throttled": True, **css}
-        elif isinstance(p, param.Number):
-            spec[name] = {"type": pn.widgets.EditableFloatSlider, "throttled": True, **css}
-        else:
-            spec[name] = css
-    return spec
-
-
-def widget_class(settings, name):
-    """CSS class of the widget of one setting (stable hooks for browser tests)."""
-    return f"w-{type(settings).__name__.removesuffix('Settings').lower()}-{name}"
-
-
-def settings_panel(settings, title=None):
-    """Basic widgets, then an "Advanced" card, of one settings object."""
+def settings_panel(settings, notify=None):
+    """Basic widgets, then an "Advanced" card, of one settings object (see :class:`SettingsForm`)."""
     basic, advanced = settings.basic_names(), settings.advanced_names()
-    parts = [pn.Param(settings, parameters=basic, show_name=False, widgets=_widgets(settings, basic),
-                      sizing_mode="stretch_width")]
+    parts = [SettingsForm(settings, basic, notify=notify)]
     if advanced:
-        parts.append(pn.Card(pn.Param(settings, parameters=advanced, show_name=False,
-                                      widgets=_widgets(settings, advanced), sizing_mode="stretch_width"),
-                             title="Advanced", collapsed=True, sizing_mode="stretch_width"))
+        parts.append(pn.Card(SettingsForm(settings, advanced, notify=notify), title="Advanced", collapsed=True,
+                             sizing_mode="stretch_width"))
     return pn.Column(*parts, sizing_mode="stretch_width")
 
 
@@ -71,7 +51,7 @@ class TreadPanel(Viewer):
             pn.pane.Markdown(f"Upload a tread image (PNG, JPEG, TIFF, BMP; at most "
                              f"{MAX_UPLOAD_BYTES // 2**20} MB) or pick a library pattern. Image rows are the "
                              "rolling direction; the top row enters the patch first."),
-            self.upload, settings_panel(state.tread), sizing_mode="stretch_width")
+            self.upload, settings_panel(state.tread, state._reject), sizing_mode="stretch_width")
 
     def __panel__(self):
         return self._layout
@@ -129,7 +109,7 @@ class FootprintPanel(Viewer):
         super().__init__(**params)
         self.upload = _upload("Measured pressure map", ".csv,.png,.tif,.tiff,.jpg,.jpeg,.bmp",
                               state.upload_footprint_map, "w-upload-footprint")
-        self._layout = pn.Column(settings_panel(state.footprint), self.upload, sizing_mode="stretch_width")
+        self._layout = pn.Column(settings_panel(state.footprint, state._reject), self.upload, sizing_mode="stretch_width")
 
     def __panel__(self):
         return self._layout
@@ -141,7 +121,7 @@ class RoadPanel(Viewer):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.upload = _upload("Road height file", ".csv,.npy", state.upload_road_file, "w-upload-road")
-        self._layout = pn.Column(settings_panel(state.road), self.upload, sizing_mode="stretch_width")
+        self._layout = pn.Column(settings_panel(state.road, state._reject), self.upload, sizing_mode="stretch_width")
 
     def __panel__(self):
         return self._layout
@@ -152,7 +132,10 @@ class OperatingPanel(Viewer):
 
     def __init__(self, state, **params):
         super().__init__(**params)
-        self._layout = settings_panel(state.operating)
+        self.units = pn.widgets.RadioButtonGroup.from_param(
+            state.operating.param.units, label="Units", sizing_mode="stretch_width", css_classes=["w-operating-units"])
+        self._layout = pn.Column(pn.pane.Markdown("Units (labels, axes and values follow)", margin=(0, 10)),
+                                 self.units, settings_panel(state.operating, state._reject), sizing_mode="stretch_width")
 
     def __panel__(self):
         return self._layout

@@ -21,6 +21,7 @@ from core.errors import TreadexError
 from core.tread_dynamics import discretise, wave_speed_from_density
 
 from . import plots
+from .forms import SettingsForm
 from . import units as du
 
 
@@ -45,7 +46,29 @@ def status_html(state):
     )
 
 
-class TreadView(Viewer):
+class TabView(Viewer):
+    """A main-view tab; its text panes update only while the tab shows.
+
+    Panel keeps the rendered models of a hidden dynamic tab; re-rendering a text pane
+    there restyles the detached copy with CDN stylesheet links, which the page would
+    then fetch. So a hidden tab keeps its text until it is shown again (``shown``).
+    """
+
+    shown = param.Boolean(default=True, precedence=-1, doc="True while this view's tab is the active one.")
+
+    def _markdown(self, function, *dependencies, **options):
+        """A Markdown pane of ``function(*dependencies)``, evaluated while the tab shows."""
+
+        def text(*values):
+            *values, shown = values
+            if not shown:
+                raise param.Skip
+            return function(*values)
+
+        return pn.pane.Markdown(pn.bind(text, *dependencies, self.param.shown), **options)
+
+
+class TreadView(TabView):
     """Tread image with region outlines (tap to pick a groove), T and IT maps, land/sea and pitches."""
 
     def __init__(self, state, **params):
@@ -57,15 +80,15 @@ class TreadView(Viewer):
         image = hv.DynamicMap(self._image, streams=[
             hv.streams.Params(parameterized=state, parameters=["tread_result", "selected_region"]),
             hv.streams.Params(parameterized=state.operating, parameters=["units"]), self.tap])
-        self._image_pane = pn.pane.HoloViews(image, linked_axes=False, sizing_mode="stretch_width")
+        self._image_pane = pn.pane.HoloViews(image, linked_axes=False)  # sizing from the plot (see plots)
         t_map = hv.DynamicMap(pn.bind(self._grid, state.param.tread_result, state.operating.param.units, "T"))
         it_map = hv.DynamicMap(pn.bind(self._grid, state.param.tread_result, state.operating.param.units, "IT"))
         self._layout = pn.Column(
             self._image_pane,
-            pn.Row(pn.pane.HoloViews(t_map, linked_axes=False, sizing_mode="stretch_width"),
-                   pn.pane.HoloViews(it_map, linked_axes=False, sizing_mode="stretch_width")),
-            pn.pane.Markdown(pn.bind(self._summary, state.param.tread_result, state.operating.param.units),
-                             sizing_mode="stretch_width", height=80),
+            pn.Row(pn.pane.HoloViews(t_map, linked_axes=False), pn.pane.HoloViews(it_map, linked_axes=False),
+                   sizing_mode="stretch_width"),
+            self._markdown(self._summary, state.param.tread_result, state.operating.param.units,
+                           sizing_mode="stretch_width", height=80),
             sizing_mode="stretch_width",
         )
 
@@ -107,7 +130,7 @@ class TreadView(Viewer):
         return self._layout
 
 
-class FootprintView(Viewer):
+class FootprintView(TabView):
     """G, R and P on the patch at a time step, animated by a Player; tap the P map to add a probe."""
 
     step = param.Integer(default=0, bounds=(0, 1), precedence=1, doc="Time step shown.")
@@ -132,10 +155,10 @@ class FootprintView(Viewer):
                                                    sizing_mode="stretch_width", show_value=True)
         self._layout = pn.Column(
             pn.Row(self.player, pn.widgets.Checkbox.from_param(self.param.fixed_colours)),
-            pn.pane.HoloViews(p_map, linked_axes=False, sizing_mode="stretch_width", min_height=360, max_width=900),
-            pn.Row(pn.pane.HoloViews(g_map, linked_axes=False, sizing_mode="stretch_width", min_height=320),
-                   pn.pane.HoloViews(r_map, linked_axes=False, sizing_mode="stretch_width", min_height=320)),
-            pn.pane.Markdown(pn.bind(self._notes, state.param.run), sizing_mode="stretch_width", height=50),
+            pn.pane.HoloViews(p_map, linked_axes=False, max_width=900),
+            pn.Row(pn.pane.HoloViews(g_map, linked_axes=False), pn.pane.HoloViews(r_map, linked_axes=False),
+                   sizing_mode="stretch_width"),
+            self._markdown(self._notes, state.param.run, sizing_mode="stretch_width", height=50),
             sizing_mode="stretch_width",
         )
 
@@ -160,7 +183,7 @@ class FootprintView(Viewer):
         t = run.result.time[step]
         image = plots.patch_image(frame, run.footprint.dx, run.footprint.dy, units,
                                   f"P at step {step} (t = {t * 1e3:.2f} ms), Eq. 7 — tap to add a probe",
-                                  f"P [{label}]", cmap="inferno", clim=clim)
+                                  f"P [{label}]", cmap="inferno", clim=clim, height=400)
         probes = run.result.setup.probes
         if probes:
             n, m = run.footprint.shape
@@ -171,7 +194,8 @@ class FootprintView(Viewer):
 
     def _g_map(self, footprint_result, units):
         fp, units = self.state.footprint_result, _units(self.state)
-        return plots.patch_image(fp.G, fp.dx, fp.dy, units, "G (global distribution, mean 1 on contact)", "G [-]")
+        return plots.patch_image(fp.G, fp.dx, fp.dy, units, "G (global distribution, mean 1 on contact)", "G [-]",
+                                 height=300)
 
     def _r_map(self, run, units, step):
         run, units = self.state.run, _units(self.state)
@@ -181,7 +205,7 @@ class FootprintView(Viewer):
         R = run.result.setup.R_road[rows] * run.footprint.mask
         return plots.patch_image(du.from_si(units, "pressure", R), run.footprint.dx, run.footprint.dy, units,
                                  f"R (road texture pressure) at step {step}", f"R [{du.label(units, 'pressure')}]",
-                                 cmap="magma")
+                                 cmap="magma", height=300)
 
     def _tapped(self, x=None, y=None):
         run = self.state.run
@@ -202,7 +226,7 @@ class FootprintView(Viewer):
         return self._layout
 
 
-class HistoryView(Viewer):
+class HistoryView(TabView):
     """Zone, rib and probe force histories, P_avg, CoP and moments."""
 
     zones = param.ListSelector(default=["leading", "trailing"], objects=["leading", "trailing"], precedence=1,
@@ -219,9 +243,9 @@ class HistoryView(Viewer):
         # one DynamicMap per plot: drawn only while the tab shows, updated in place
         global_plots = [hv.DynamicMap(pn.bind(self._global, state.param.run, units, which))
                         for which in plots.GLOBAL_HISTORIES]
-        self._layout = pn.Column(chooser, pn.pane.HoloViews(zone_plot, linked_axes=False, sizing_mode="stretch_width", min_height=300),
-                                 *(pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width",
-                                                     min_height=240) for plot in global_plots),
+        self._layout = pn.Column(chooser, pn.pane.HoloViews(zone_plot, linked_axes=False, sizing_mode="stretch_width"),
+                                 *(pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width")
+                                   for plot in global_plots),
                                  sizing_mode="stretch_width")
 
     def _names(self):
@@ -250,7 +274,7 @@ class HistoryView(Viewer):
         return self._layout
 
 
-class SpectraView(Viewer):
+class SpectraView(TabView):
     """Amplitude, PSD, order and 1/3-octave spectra of a zone with pitch, tread and Nyquist markers."""
 
     zone = param.Selector(default="leading", objects=["leading"], precedence=1, doc="Zone whose force is analysed.")
@@ -271,9 +295,9 @@ class SpectraView(Viewer):
                                      self.param.a_weighted, self.param.window, self.param.harmonics))
         controls = pn.Param(self.param, parameters=["zone", "kind", "a_weighted", "window", "harmonics"],
                             show_name=False, default_layout=pn.Row, sizing_mode="stretch_width")
-        self._layout = pn.Column(controls, pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width", min_height=380),
-                                 pn.pane.Markdown(pn.bind(self._notes, state.param.run), height=60,
-                                                  sizing_mode="stretch_width"),  # fixed height: no page re-layout
+        self._layout = pn.Column(controls, pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width"),
+                                 self._markdown(self._notes, state.param.run, height=60,
+                                                sizing_mode="stretch_width"),  # fixed height: no page re-layout
                                  sizing_mode="stretch_width")
 
     def _sync(self):
@@ -332,20 +356,19 @@ class SpectraView(Viewer):
         return self._layout
 
 
-class DynamicsView(Viewer):
+class DynamicsView(TabView):
     """The paper's Eq. 1-3 calculator and the quarter-wave rod natural frequencies."""
 
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
         d = state.dynamics
-        inputs = pn.Param(d, parameters=d.basic_names(), show_name=False, widgets={
-            "modulus": {"type": pn.widgets.FloatInput}, "density": {"type": pn.widgets.FloatInput},
-            "tread_height": {"type": pn.widgets.FloatInput}, "upper_frequency": {"type": pn.widgets.FloatInput}})
+        inputs = SettingsForm(d, d.basic_names(), inputs=("modulus", "density", "tread_height", "upper_frequency"),
+                              notify=state._reject)
         names = [d.param[n] for n in d.basic_names()]
-        table = pn.bind(self._table, *names, d.param.units)
         self._layout = pn.Row(pn.Column("### Inputs (Eq. 1-3)", inputs, width=320),
-                              pn.Column(pn.pane.Markdown(table, sizing_mode="stretch_width"),
+                              pn.Column(self._markdown(self._table, *names, d.param.units,
+                                                       sizing_mode="stretch_width"),
                                         sizing_mode="stretch_width"),
                               sizing_mode="stretch_width")
 
@@ -380,7 +403,7 @@ class DynamicsView(Viewer):
         return self._layout
 
 
-class MechanicsView(Viewer):
+class MechanicsView(TabView):
     """Plane-strain FE tread section (issue 7): mesh and stress, carcass-line stress, histories and FRF."""
 
     def __init__(self, state, **params):
@@ -389,16 +412,18 @@ class MechanicsView(Viewer):
         m = state.mechanics
         self.solve_button = pn.widgets.Button(label="Solve", color="primary", width=120)
         self.solve_button.on_click(self._clicked)
-        inputs = pn.Param(m, parameters=m.basic_names(), show_name=False)
-        advanced = pn.Card(pn.Param(m, parameters=m.advanced_names(), show_name=False), title="Advanced",
+        inputs = SettingsForm(m, m.basic_names(), notify=state._reject)
+        advanced = pn.Card(SettingsForm(m, m.advanced_names(), notify=state._reject), title="Advanced",
                            collapsed=True)
         self._plots = pn.Column(pn.pane.Markdown("Press **Solve** (about 5 s)."), sizing_mode="stretch_width")
         self.progress = pn.indicators.Progress(active=False, width=200, visible=False)
         self._layout = pn.Row(pn.Column("### Section", inputs, advanced, pn.Row(self.solve_button, self.progress),
                                         width=320),
                               self._plots, sizing_mode="stretch_width")
+        self._stale = False
         state.param.watch(lambda e: self._draw(), ["mechanics_result"])
         state.operating.param.watch(lambda e: self._draw(), ["units"])
+        self.param.watch(lambda e: self._draw() if e.new and self._stale else None, "shown")
 
     async def _clicked(self, event):
         await self.solve()
@@ -423,6 +448,10 @@ class MechanicsView(Viewer):
         result = self.state.mechanics_result
         if result is None:
             return
+        if not self.shown:  # drawn when the tab is shown (see TabView)
+            self._stale = True
+            return
+        self._stale = False
         units = _units(self.state)
         mm = du.label(units, "small_length")
         rib, single, frf = result["rib"], result["single"], result["frf"]
@@ -473,6 +502,31 @@ class MechanicsView(Viewer):
                 f"peak {frf.peak_frequency:.0f} Hz vs rod {frf.rod_frequency:.0f} Hz (resolution "
                 f"{frf.frequency_resolution:.0f} Hz). Solver notes: {notes}.", sizing_mode="stretch_width"),
         ]
+
+    def __panel__(self):
+        return self._layout
+
+
+class ReportView(TabView):
+    """Where the report comes from, and the validation notes of the current run."""
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        from .report import validation_notes
+
+        self.state = state
+        intro = pn.pane.Markdown(
+            "### Report\nThe **Download report** button (sidebar, *Project*) writes one self-contained HTML file: "
+            "the parameters, tread maps, heatmaps, histories, spectra (interactive Bokeh) and validation notes. "
+            "It opens offline. The same report comes headless from `treadex report … --out report.html`.")
+
+        def notes(revision, shown):
+            if not shown:
+                raise param.Skip
+            return "<h4>Validation notes</h4>" + validation_notes(state.run, state.notes)
+
+        self._layout = pn.Column(intro, pn.pane.HTML(pn.bind(notes, state.param.revision, self.param.shown),
+                                                     sizing_mode="stretch_width"), sizing_mode="stretch_width")
 
     def __panel__(self):
         return self._layout
@@ -533,5 +587,5 @@ class RegionTable(Viewer):
         return self.table
 
 
-__all__ = ["DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "RegionTable", "SpectraView",
-           "TreadView", "status_html"]
+__all__ = ["DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "RegionTable", "ReportView",
+           "SpectraView", "TabView", "TreadView", "status_html"]

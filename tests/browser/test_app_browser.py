@@ -133,3 +133,28 @@ def test_two_sessions_stay_isolated(open_app):
     third = open_app()  # a new session starts from the defaults
     assert third.attr("peak") == peak
     assert first.outside_requests == second.outside_requests == third.outside_requests == []
+
+
+def test_the_units_switch_relabels_the_app_and_fetches_nothing_outside(app):
+    for name in ("Footprint", "Time histories", "Spectra", "Tread dynamics", "Report", "Tread"):
+        app.tab(name)  # every tab rendered once: hidden tabs must not fetch anything later either
+        app.page.wait_for_timeout(800)
+    speed = app.page.locator(".w-operating-speed")
+    expect(app.page.get_by_text("Speed [km/h]").first).to_be_visible()
+    revision = app.revision()
+    app.page.locator(".w-operating-units button", has_text="US").click()
+    app.page.locator('.treadex-status[data-units="US"]').wait_for(timeout=30_000)
+    expect(app.page.get_by_text("Speed [mph]").first).to_be_visible(timeout=30_000)
+    assert app.page.get_by_text("Speed [km/h]").count() == 0
+    box = speed.locator("input.bk-input").first
+    assert float(box.input_value()) == pytest.approx(80 / 1.609344, rel=1e-6)
+    app.page.wait_for_timeout(1500)
+    frame = app.plot_frame("T (tread pattern matrix")
+    assert frame["x"][1] == pytest.approx(160 / 25.4, rel=0.01)  # the image width, now in inches
+    app.tab("Footprint")
+    app.page.wait_for_timeout(1500)
+    assert app.plot_frame("P at step")["x"][1] == pytest.approx(app.plot_frame("G (global")["x"][1], rel=1e-6)
+    app.set_number("w-operating-speed", 60)  # an mph value, rolled in SI
+    app.wait_revision_above(revision)
+    assert float(app.attr("peak")) > 0 and app.attr("error") == ""
+    assert app.outside_requests == [] and app.console_errors == []

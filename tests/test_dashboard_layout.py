@@ -1,0 +1,35 @@
+"""Plots keep their sizing across updates (a flip re-lays out the page, and broke it once)."""
+
+import pytest
+from bokeh.document import Document
+from bokeh.models import Plot
+from panel.io.state import set_curdoc
+from panel.layout import Tabs
+
+
+@pytest.mark.filterwarnings(
+    # Panel's Tabulator calls DataFrame.reset_index(inplace=True), deprecated in pandas 3.1; not ours to fix
+    "ignore:The inplace keyword in DataFrame.reset_index is deprecated:pandas.errors.Pandas4Warning"
+)
+def test_every_tab_keeps_its_plot_sizing_through_an_update_and_a_units_switch():
+    from dashboard.app import create_app
+
+    doc = Document()
+    with set_curdoc(doc):
+        template = create_app()
+        template.server_doc(doc)
+        state = template.state
+        tabs = next(o for o in template.main if isinstance(o, Tabs))
+
+        def sizing():
+            return sorted((m.title.text.split(" ")[0], m.sizing_mode, m.frame_width, m.frame_height)
+                          for m in doc.models if isinstance(m, Plot) and m.title is not None)
+
+        for active in range(4):  # Tread, Footprint, Time histories, Spectra
+            tabs.active = active
+            before = sizing()
+            assert before, f"tab {active} draws no plot"
+            state.road.seed += 1
+            state.operating.speed += 1
+            state.operating.units = "US" if state.operating.units == "SI" else "SI"
+            assert sizing() == before, f"tab {active}"
