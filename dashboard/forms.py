@@ -15,6 +15,10 @@ import param
 from panel.viewable import Viewer
 
 
+#: Shown digits of a number (numbro format: at most 5 decimals); typed values keep every digit.
+DISPLAY_FORMAT = "0[.][00000]"
+
+
 def widget_class(settings, name):
     """CSS class of the widget of one setting (stable hooks for browser tests)."""
     return f"w-{type(settings).__name__.removesuffix('Settings').lower()}-{name}"
@@ -88,6 +92,8 @@ class SettingsForm(Viewer):
         else:
             cls = pn.widgets.EditableIntSlider if integer else pn.widgets.EditableFloatSlider
             options = {"step": p.step or (1 if integer else 0.01), **_number_limits(p, value)}
+            if not integer:
+                options["format"] = DISPLAY_FORMAT
             event = "value_throttled"
         if "description" in cls.param:  # a tooltip, where the widget has one
             options["description"] = p.doc

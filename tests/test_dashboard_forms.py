@@ -35,6 +35,7 @@ def test_the_speed_widget_shows_mph_after_the_switch():
     assert speed.label == "Speed [mph]"
     assert speed.value == pytest.approx(from_si("US", "vehicle_speed", to_si("SI", "vehicle_speed", 80.0)))
     assert density.fixed_start < 0.01 < density.value < density.fixed_end  # lb/in³: bounds moved with the value
+    assert speed.format == "0[.][00000]"  # 49.70970 mph shown, not 49.70969537898672
 
 
 def test_an_edit_sets_the_setting_and_a_refused_value_is_put_back():
