@@ -34,6 +34,7 @@ from types import MappingProxyType
 from typing import Mapping
 
 import numpy as np
+import scipy.fft
 
 from . import _checks
 from .errors import TreadexError, describe
@@ -298,7 +299,7 @@ def random_road(
     amplitude = amplitude * np.sinc(qx * dx / (2 * np.pi)) * np.sinc(qy * dy / (2 * np.pi))
     amplitude[0, 0] = 0.0  # zero mean
     coefficients = amplitude * (rng.standard_normal(amplitude.shape) + 1j * rng.standard_normal(amplitude.shape))
-    heights = np.fft.irfft2(coefficients, s=(rows, cols))
+    heights = scipy.fft.irfft2(coefficients, s=(rows, cols), workers=-1)
     heights = _scale_to_mpd(heights, dx, mpd, "random road")
     parameters = dict(
         kind="random", length=length, width=width, mpd=mpd, seed=seed, rolloff_wavelength=rolloff_wavelength,

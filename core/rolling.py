@@ -163,7 +163,19 @@ def validate_rolling_input(setup, kinematics):
         raise TreadexError(f"kinematics: element_length {kinematics.element_length} m differs from dx {setup.dx} m")
 
 
-def roll(setup, kinematics):
+def _same_tread_side(setup, kinematics, previous):
+    """True when ``previous`` (a RollingResult) rolled the same tread through the same patch and zones."""
+    if previous is None or previous.tread_sums is None or previous.kinematics.steps != kinematics.steps:
+        return False
+    old = previous.setup
+    if old.start_row != setup.start_row or list(old.zones) != list(setup.zones):
+        return False
+    same = [(old.G, setup.G), (old.T_band, setup.T_band), (old.dx, setup.dx), (old.dy, setup.dy)]
+    same += [(old.zones[name], setup.zones[name]) for name in setup.zones]
+    return all(a is b or np.array_equal(a, b) for a, b in same)
+
+
+def roll(setup, kinematics, previous=None):
     """Solve Eq. 7-8 at every step of a run and reduce to histories (fast path).
 
     Parameters
@@ -172,6 +184,10 @@ def roll(setup, kinematics):
         Patch G, tread band T/IT, road R, load, grid and requested zones/probes.
     kinematics : RollingKinematics
         Steps and time step of the run.
+    previous : RollingResult, optional
+        An earlier run; when it rolled the same tread through the same patch and zones
+        (checked value by value), its tread-side sums Σ w·G·T are reused and only the
+        road side is computed: a new road costs half a run.
 
     Returns
     -------
@@ -189,7 +205,6 @@ def roll(setup, kinematics):
     x, y = patch_coordinates(G.shape, setup.dx, setup.dy)
     T, Q = material_fields(setup, kinematics)
     length = scipy.fft.next_fast_len(T.shape[0], real=True)
-    T_spectrum = scipy.fft.rfft(T, n=length, axis=0, workers=-1)
     Q_spectrum = scipy.fft.rfft(Q, n=length, axis=0, workers=-1)
 
     ones = np.ones((n, m))
@@ -197,7 +212,11 @@ def roll(setup, kinematics):
     Y = np.broadcast_to(y[None, :], (n, m))
     masks = [np.asarray(mask, float) for mask in setup.zones.values()]
     base = [ones, X, Y, *masks]
-    on_T = _correlate(base, G, T_spectrum, length, K)
+    if _same_tread_side(setup, kinematics, previous):
+        on_T = previous.tread_sums
+    else:
+        on_T = _correlate(base, G, scipy.fft.rfft(T, n=length, axis=0, workers=-1), length, K)
+        on_T.setflags(write=False)  # shared with later runs on other roads
     inside = setup.contact
     on_Q = _correlate(base, inside, Q_spectrum, length, K)
 
@@ -230,4 +249,5 @@ def roll(setup, kinematics):
         rolling_moment=forces[2],
         zone_force={name: forces[3 + z] for z, name in enumerate(setup.zones)},
         probe_force=probe_force.T.copy(),
+        tread_sums=on_T,
     )

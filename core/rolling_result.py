@@ -24,6 +24,7 @@ class RollingResult:
     rolling_moment: np.ndarray  #: Σ y·F about the patch centre (t) [N·m]
     zone_force: dict  #: zone name → force history [N]
     probe_force: np.ndarray  #: (probes, K) element force histories [N]
+    tread_sums: np.ndarray = None  #: Σ w·G·T per step for the weights [1, x, y, zones...]; reused when only the road changes
 
     @property
     def time(self):

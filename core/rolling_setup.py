@@ -192,7 +192,7 @@ def standard_zones(footprint, IT_band, options):
 
 def simulate_rolling(
     tread, footprint, road, load, speed, revolutions=None, distance=None, duration=None,
-    compound=None, options=None,
+    compound=None, options=None, previous=None,
 ):
     """Roll a tread over a road through a footprint: Eq. 7-8 at every step.
 
@@ -214,6 +214,9 @@ def simulate_rolling(
         Compound and tread depth (the paper's by default).
     options : RollingOptions, optional
         Zones, probes, bedding and frequency range.
+    previous : RollingRun, optional
+        An earlier run of the same tread, footprint and zones (on another road, load
+        or bedding): its tread-side sums are reused (see :func:`core.rolling.roll`).
 
     Returns
     -------
@@ -250,7 +253,7 @@ def simulate_rolling(
         start_row=options.start_row, contact=footprint.fraction,
     )
     try:
-        result = roll(setup, kinematics)
+        result = roll(setup, kinematics, previous=None if previous is None else previous.result)
     except TreadexError as exc:
         if not str(exc).startswith("P_avg:"):
             raise

@@ -7,7 +7,8 @@ Each browser session runs this module anew and builds its own state and views in
 import holoviews as hv
 import panel as pn
 
-from dashboard.sidebar import AnnotationPanel, FootprintPanel, OperatingPanel, ProjectPanel, RoadPanel, TreadPanel
+from dashboard.sidebar import (AnnotationPanel, FootprintPanel, OperatingPanel, ProjectPanel, RoadPanel, TreadPanel,
+                               collapsed_card)
 from dashboard.state import AppState
 from dashboard.views import (DynamicsView, FootprintView, HistoryView, MechanicsView, ReportView, SpectraView,
                              TreadView, status_html)
@@ -51,8 +52,8 @@ def create_app(pattern=None):
     sidebar = [
         pn.Card(TreadPanel(state), title="Tread", sizing_mode="stretch_width"),
         pn.Card(AnnotationPanel(state), title="Annotations", sizing_mode="stretch_width"),
-        pn.Card(FootprintPanel(state), title="Footprint", collapsed=True, sizing_mode="stretch_width"),
-        pn.Card(RoadPanel(state), title="Road", collapsed=True, sizing_mode="stretch_width"),
+        collapsed_card(FootprintPanel(state), "Footprint"),
+        collapsed_card(RoadPanel(state), "Road"),
         pn.Card(OperatingPanel(state), title="Operating point", sizing_mode="stretch_width"),
         pn.Card(ProjectPanel(state), title="Project", sizing_mode="stretch_width"),
     ]

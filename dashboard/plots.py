@@ -45,13 +45,16 @@ def patch_bounds(shape, dx, dy, units):
 def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None, height=360):
     """A patch map (row 0 = leading edge at the top) with its colour bar in ``clabel``, ``height`` px tall."""
     unit = _mm(units)
+    bounds = patch_bounds(np.shape(array), dx, dy, units)
     image = hv.Image(
-        np.asarray(array, float), bounds=patch_bounds(np.shape(array), dx, dy, units),
+        np.asarray(array, float), bounds=bounds,
         kdims=[hv.Dimension("y", label=f"lateral y [{unit}]"), hv.Dimension("x", label=f"x forward [{unit}] — {LEADING}")],
         vdims=[hv.Dimension("value", label=clabel)],
     )
     opts = dict(cmap=cmap, colorbar=True, title=f"{title} · leading edge at the top", tools=["hover", "tap"],
-                aspect="equal", frame_height=height, clabel=clabel, framewise=True)
+                # the physical aspect as a frame aspect: HoloViews re-derives a data aspect on every update
+                aspect=(bounds[2] - bounds[0]) / (bounds[3] - bounds[1]), frame_height=height, clabel=clabel,
+                framewise=True)
     if clim is not None:
         opts["clim"] = clim
     return image.opts(**opts)

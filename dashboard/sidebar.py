@@ -18,13 +18,28 @@ from .state import MAX_UPLOAD_BYTES
 from .views import RegionTable
 
 
+def collapsed_card(content, title):
+    """A collapsed card that renders ``content`` when first opened.
+
+    A collapsed card's widgets would still be models of the page, and every plot
+    update makes Bokeh walk all of them; most advanced settings are never opened.
+    """
+    card = pn.Card(title=title, collapsed=True, sizing_mode="stretch_width")
+
+    def opened(event):
+        if not event.new and not card.objects:
+            card.objects = [content]
+
+    card.param.watch(opened, "collapsed")
+    return card
+
+
 def settings_panel(settings, notify=None):
     """Basic widgets, then an "Advanced" card, of one settings object (see :class:`SettingsForm`)."""
     basic, advanced = settings.basic_names(), settings.advanced_names()
     parts = [SettingsForm(settings, basic, notify=notify)]
     if advanced:
-        parts.append(pn.Card(SettingsForm(settings, advanced, notify=notify), title="Advanced", collapsed=True,
-                             sizing_mode="stretch_width"))
+        parts.append(collapsed_card(SettingsForm(settings, advanced, notify=notify), "Advanced"))
     return pn.Column(*parts, sizing_mode="stretch_width")
 
 

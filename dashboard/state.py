@@ -513,7 +513,7 @@ class AppState(param.Parameterized):
         key = stage_key("run", upstream, positions, r["auto_stiffness"], r["stiffness"], r["reference_percentile"])
         rolled = self.caches["run"].get(key, lambda: simulate_rolling(
             tread, footprint, road, o["load"], o["speed"], revolutions=o["revolutions"],
-            compound=self.compound(), options=options))
+            compound=self.compound(), options=options, previous=self.run))  # a new road: tread side reused
         # a speed change only re-times the run (quasi-static method): no rolling again
         timed_key = stage_key("timing", key, o["speed"])
         return (key, rolled), (timed_key, self.caches["timing"].get(timed_key, lambda: rolled.at_speed(o["speed"])))

@@ -65,9 +65,12 @@ def test_speed_change_re_times_the_run_without_rolling_again(state):
 def test_road_seed_rebuilds_only_the_road_and_the_run(state):
     tread, footprint = state.tread_result, state.footprint_result
     heights = np.array(state.road_result.heights)
+    sums, forces = state.run.result.tread_sums, state.run.result.zone_force["leading"]
     state.road.seed = 2
     assert state.tread_result is tread and state.footprint_result is footprint
     assert not np.allclose(state.road_result.heights, heights)
+    assert state.run.result.tread_sums is sums  # the tread side of the roll is reused for a new road
+    assert not np.allclose(state.run.result.zone_force["leading"], forces)
 
 
 def test_going_back_to_earlier_settings_is_a_cache_hit(state):

@@ -253,3 +253,33 @@ def test_kinematics_pair_a_tread_row_with_one_road_spot():
         rows = np.flatnonzero(result.frame(k).max(axis=1) > result.frame(k).min() + 1.0)
         expected = [k - 12] if 0 <= k - 12 < n else []  # enters at row 0 (leading edge) at step 12
         assert rows.tolist() == expected
+
+
+def _fields_of(result):
+    return [result.p_avg, result.pitching_moment, result.rolling_moment, result.probe_force,
+            *result.zone_force.values()]
+
+
+def test_a_new_road_reuses_the_tread_side_sums_and_gives_the_same_run():
+    rng = np.random.default_rng(11)
+    G = parabolic_patch(12, 10)
+    T = rng.choice([0.0, 0.6, 1.0], size=(40, 10))
+    T[:, 0] = 1.0
+    IT = (T == 1.0).astype(float)
+    kinematics = rolling_kinematics(10.0, DX, 40 * DX, 12, distance=40 * DX, upper_frequency=1.0)
+
+    def setup(road_seed, T_band=T):
+        R = 30.0 * np.random.default_rng(road_seed).random((kinematics.road_rows_needed, 10))
+        return RollingInput(G=G, T_band=T_band, IT_band=(T_band == 1.0).astype(float), R_road=R, load=1.0, dx=DX,
+                            dy=DX, zones=standard_zones(G), probes=((3, 4),))
+
+    first = roll(setup(1), kinematics)
+    fresh, reused = roll(setup(2), kinematics), roll(setup(2), kinematics, previous=first)
+    assert reused.tread_sums is first.tread_sums  # not computed again
+    for a, b in zip(_fields_of(reused), _fields_of(fresh)):
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=0)
+    other_tread = 1.0 - IT * 0.4  # a different tread: nothing may be reused
+    changed = roll(setup(2, other_tread), kinematics, previous=first)
+    assert changed.tread_sums is not first.tread_sums
+    for a, b in zip(_fields_of(changed), _fields_of(roll(setup(2, other_tread), kinematics))):
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=0)
