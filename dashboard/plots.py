@@ -47,7 +47,7 @@ def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None, 
     unit = _mm(units)
     bounds = patch_bounds(np.shape(array), dx, dy, units)
     image = hv.Image(
-        np.asarray(array, float), bounds=bounds,
+        np.asarray(array, np.float32), bounds=bounds,  # float32: half the bytes to send, ample for a map
         kdims=[hv.Dimension("y", label=f"lateral y [{unit}]"), hv.Dimension("x", label=f"x forward [{unit}] — {LEADING}")],
         vdims=[hv.Dimension("value", label=clabel)],
     )
