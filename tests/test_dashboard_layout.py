@@ -33,3 +33,18 @@ def test_every_tab_keeps_its_plot_sizing_through_an_update_and_a_units_switch():
             state.operating.speed += 1
             state.operating.units = "US" if state.operating.units == "SI" else "SI"
             assert sizing() == before, f"tab {active}"
+
+
+def test_a_collapsed_card_renders_its_content_when_first_opened():
+    import panel as pn
+
+    from dashboard.sidebar import collapsed_card
+
+    content = pn.pane.Markdown("advanced settings")
+    card = collapsed_card(content, "Advanced")
+    assert card.collapsed and list(card.objects) == []  # no widget models on the page yet
+    card.collapsed = False
+    assert list(card.objects) == [content]
+    card.collapsed = True
+    card.collapsed = False
+    assert list(card.objects) == [content]  # opened once, kept
