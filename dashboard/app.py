@@ -58,7 +58,10 @@ def create_app(pattern=None):
         pn.Card(ProjectPanel(state), title="Project", sizing_mode="stretch_width"),
     ]
     template = pn.template.BootstrapTemplate(title=TITLE, sidebar=sidebar, main=[status, tabs], sidebar_width=380)
-    pn.state.onload(views["Tread mechanics"].solve)
+    if pn.state.curdoc is not None and pn.state.curdoc.session_context is not None:
+        # a served page: solve the FE section once it has loaded. (Unserved, Panel would run
+        # the coroutine at once on a new event loop that it never closes.)
+        pn.state.onload(views["Tread mechanics"].solve)
     template.state = state  # for tests and the benchmark
     return template
 

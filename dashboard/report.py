@@ -74,19 +74,19 @@ def build_report(run, parameters, tread_result=None, notes=(), units="SI", title
         rows, cols = tread_result.pixel_t.shape
         aspect = plots.band_aspect(rows, cols, *tread_result.pixel_size)
         maps.append(plots.tread_image(tread_result, units).opts(hv.opts.Image(
-            width=900, height=int(800 / aspect) + 110, aspect=None, responsive=False)))
+            width=900, height=int(800 / aspect) + 110, aspect=None, responsive=False, frame_width=None)))
     window = min(tread.shape[0], int(np.ceil(0.3 / tread.dx)))
     maps.append(plots.band_image(tread.T[:window], tread.dx, tread.dy, units, "T (first 0.3 m of the band, row 0 at the top)",
                                  "T [-]", cmap="viridis").opts(
         width=540, height=int(420 / plots.band_aspect(window, tread.shape[1], tread.dx, tread.dy)) + 90,
-        aspect=None, responsive=False))
+        aspect=None, responsive=False, frame_width=None))
     parts.append(pn.pane.HTML("<h2>Tread</h2>"))
     parts += [pn.pane.HoloViews(m, linked_axes=False) for m in maps]
     heat = (
         plots.patch_image(fp.G, fp.dx, fp.dy, units, "G", "G [-]")
         + plots.patch_image(du.from_si(units, "pressure", run.result.frame(step)), fp.dx, fp.dy, units,
                             f"P at step {step}", f"P [{pressure}]", cmap="inferno")
-    ).opts(hv.opts.Image(responsive=False, aspect=None, width=470, height=430))
+    ).opts(hv.opts.Image(responsive=False, aspect=None, width=470, height=430, frame_height=None))
     parts.append(pn.pane.HTML("<h2>Footprint (row 0 = leading edge, top)</h2>"))
     parts.append(pn.pane.HoloViews(heat))
     names = [n for n in ("leading", "trailing") if n in run.result.zone_force]

@@ -47,14 +47,45 @@ def status_html(state):
 
 
 class TabView(Viewer):
-    """A main-view tab; its text panes update only while the tab shows.
+    """A main-view tab that draws only while it shows.
 
-    Panel keeps the rendered models of a hidden dynamic tab; re-rendering a text pane
-    there restyles the detached copy with CDN stylesheet links, which the page would
-    then fetch. So a hidden tab keeps its text until it is shown again (``shown``).
+    Its plots and texts bind to this view's copies of the state's results (``run``,
+    ``tread_result`` ...), which follow the state only while the tab is the active
+    one (``shown``) and catch up when it is shown again. So a hidden tab costs
+    nothing on a change. (Panel also keeps a hidden dynamic tab's rendered models:
+    re-rendering a text pane there restyles the detached copy with CDN stylesheet
+    links, which the page would then fetch.)
     """
 
     shown = param.Boolean(default=True, precedence=-1, doc="True while this view's tab is the active one.")
+    run = param.Parameter(default=None, precedence=-1, doc="The state's run, as last shown.")
+    tread_result = param.Parameter(default=None, precedence=-1, doc="The state's tread result, as last shown.")
+    footprint_result = param.Parameter(default=None, precedence=-1, doc="The state's footprint, as last shown.")
+    selected_region = param.Parameter(default=None, precedence=-1, doc="The picked groove region, as last shown.")
+    units = param.String(default="SI", precedence=-1, doc="The unit system, as last shown.")
+
+    _followed = ("run", "tread_result", "footprint_result", "selected_region")
+
+    def _follow(self, state):
+        """Take the state's results now, and later whenever they change while the tab shows."""
+        self._state = state
+        self._pending = {}
+        self.param.update(units=state.operating.units, **{name: getattr(state, name) for name in self._followed})
+        state.param.watch(self._source_changed, list(self._followed))
+        state.operating.param.watch(self._source_changed, "units")
+        self.param.watch(self._shown_changed, "shown")
+
+    def _source_changed(self, *events):
+        changes = {e.name: e.new for e in events}
+        if self.shown:
+            self.param.update(changes)
+        else:
+            self._pending.update(changes)
+
+    def _shown_changed(self, event):
+        if event.new and self._pending:
+            pending, self._pending = self._pending, {}
+            self.param.update(pending)
 
     def _markdown(self, function, *dependencies, **options):
         """A Markdown pane of ``function(*dependencies)``, evaluated while the tab shows."""
@@ -74,20 +105,20 @@ class TreadView(TabView):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
+        self._follow(state)
         # a tap stream must be one of the DynamicMap's own streams to reach an overlay's plot
         self.tap = hv.streams.SingleTap(transient=True)
         self.tap.add_subscriber(self._tapped)
         image = hv.DynamicMap(self._image, streams=[
-            hv.streams.Params(parameterized=state, parameters=["tread_result", "selected_region"]),
-            hv.streams.Params(parameterized=state.operating, parameters=["units"]), self.tap])
+            hv.streams.Params(parameterized=self, parameters=["tread_result", "selected_region", "units"]), self.tap])
         self._image_pane = pn.pane.HoloViews(image, linked_axes=False)  # sizing from the plot (see plots)
-        t_map = hv.DynamicMap(pn.bind(self._grid, state.param.tread_result, state.operating.param.units, "T"))
-        it_map = hv.DynamicMap(pn.bind(self._grid, state.param.tread_result, state.operating.param.units, "IT"))
+        t_map = hv.DynamicMap(pn.bind(self._grid, self.param.tread_result, self.param.units, "T"))
+        it_map = hv.DynamicMap(pn.bind(self._grid, self.param.tread_result, self.param.units, "IT"))
         self._layout = pn.Column(
             self._image_pane,
             pn.Row(pn.pane.HoloViews(t_map, linked_axes=False), pn.pane.HoloViews(it_map, linked_axes=False),
                    sizing_mode="stretch_width"),
-            self._markdown(self._summary, state.param.tread_result, state.operating.param.units,
+            self._markdown(self._summary, self.param.tread_result, self.param.units,
                            sizing_mode="stretch_width", height=80),
             sizing_mode="stretch_width",
         )
@@ -140,17 +171,16 @@ class FootprintView(TabView):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
+        self._follow(state)
         self._sync_steps()
-        state.param.watch(lambda e: self._sync_steps(), "run")
+        self.param.watch(lambda e: self._sync_steps(), "run")  # before the plots below: bounds first
         self.tap = hv.streams.Tap(transient=True)
         self.tap.add_subscriber(self._tapped)
         p_map = hv.DynamicMap(self._p_map, streams=[
-            hv.streams.Params(parameterized=state, parameters=["run"]),
-            hv.streams.Params(parameterized=state.operating, parameters=["units"]),
-            hv.streams.Params(parameterized=self, parameters=["step", "fixed_colours"]), self.tap])
-        units = state.operating.param.units
-        g_map = hv.DynamicMap(pn.bind(self._g_map, state.param.footprint_result, units))
-        r_map = hv.DynamicMap(pn.bind(self._r_map, state.param.run, units, self.param.step))
+            hv.streams.Params(parameterized=self, parameters=["run", "units", "step", "fixed_colours"]), self.tap])
+        units = self.param.units
+        g_map = hv.DynamicMap(pn.bind(self._g_map, self.param.footprint_result, units))
+        r_map = hv.DynamicMap(pn.bind(self._r_map, self.param.run, units, self.param.step))
         self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop",
                                                    sizing_mode="stretch_width", show_value=True)
         self._layout = pn.Column(
@@ -158,7 +188,7 @@ class FootprintView(TabView):
             pn.pane.HoloViews(p_map, linked_axes=False, max_width=900),
             pn.Row(pn.pane.HoloViews(g_map, linked_axes=False), pn.pane.HoloViews(r_map, linked_axes=False),
                    sizing_mode="stretch_width"),
-            self._markdown(self._notes, state.param.run, sizing_mode="stretch_width", height=50),
+            self._markdown(self._notes, self.param.run, sizing_mode="stretch_width", height=50),
             sizing_mode="stretch_width",
         )
 
@@ -235,13 +265,14 @@ class HistoryView(TabView):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
+        self._follow(state)
         self._sync_zones()
-        state.param.watch(lambda e: self._sync_zones(), "run")
+        self.param.watch(lambda e: self._sync_zones(), "run")  # before the plots below: choices first
         chooser = pn.widgets.MultiChoice.from_param(self.param.zones, sizing_mode="stretch_width")
-        units = state.operating.param.units
-        zone_plot = hv.DynamicMap(pn.bind(self._zones, state.param.run, units, self.param.zones))
+        units = self.param.units
+        zone_plot = hv.DynamicMap(pn.bind(self._zones, self.param.run, units, self.param.zones))
         # one DynamicMap per plot: drawn only while the tab shows, updated in place
-        global_plots = [hv.DynamicMap(pn.bind(self._global, state.param.run, units, which))
+        global_plots = [hv.DynamicMap(pn.bind(self._global, self.param.run, units, which))
                         for which in plots.GLOBAL_HISTORIES]
         self._layout = pn.Column(chooser, pn.pane.HoloViews(zone_plot, linked_axes=False, sizing_mode="stretch_width"),
                                  *(pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width")
@@ -288,15 +319,16 @@ class SpectraView(TabView):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
+        self._follow(state)
         self._sync()
-        state.param.watch(lambda e: self._sync(), "run")
-        plot = hv.DynamicMap(pn.bind(self._plot, state.param.run, state.operating.param.units, self.param.zone,
+        self.param.watch(lambda e: self._sync(), "run")  # before the plot below: choices first
+        plot = hv.DynamicMap(pn.bind(self._plot, self.param.run, self.param.units, self.param.zone,
                                      self.param.kind,
                                      self.param.a_weighted, self.param.window, self.param.harmonics))
         controls = pn.Param(self.param, parameters=["zone", "kind", "a_weighted", "window", "harmonics"],
                             show_name=False, default_layout=pn.Row, sizing_mode="stretch_width")
         self._layout = pn.Column(controls, pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width"),
-                                 self._markdown(self._notes, state.param.run, height=60,
+                                 self._markdown(self._notes, self.param.run, height=60,
                                                 sizing_mode="stretch_width"),  # fixed height: no page re-layout
                                  sizing_mode="stretch_width")
 
