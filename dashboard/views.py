@@ -62,13 +62,13 @@ class TabView(Viewer):
     tread_result = param.Parameter(default=None, precedence=-1, doc="The state's tread result, as last shown.")
     footprint_result = param.Parameter(default=None, precedence=-1, doc="The state's footprint, as last shown.")
     selected_region = param.Parameter(default=None, precedence=-1, doc="The picked groove region, as last shown.")
+    mechanics_result = param.Parameter(default=None, precedence=-1, doc="The FE results, as last shown.")
     units = param.String(default="SI", precedence=-1, doc="The unit system, as last shown.")
 
-    _followed = ("run", "tread_result", "footprint_result", "selected_region")
+    _followed = ("run", "tread_result", "footprint_result", "selected_region", "mechanics_result")
 
     def _follow(self, state):
         """Take the state's results now, and later whenever they change while the tab shows."""
-        self._state = state
         self._pending = {}
         self.param.update(units=state.operating.units, **{name: getattr(state, name) for name in self._followed})
         state.param.watch(self._source_changed, list(self._followed))
@@ -87,8 +87,8 @@ class TabView(Viewer):
             pending, self._pending = self._pending, {}
             self.param.update(pending)
 
-    def _markdown(self, function, *dependencies, **options):
-        """A Markdown pane of ``function(*dependencies)``, evaluated while the tab shows."""
+    def _text(self, pane, function, *dependencies, **options):
+        """A text ``pane`` (Markdown, HTML) of ``function(*dependencies)``, evaluated while the tab shows."""
 
         def text(*values):
             *values, shown = values
@@ -96,7 +96,7 @@ class TabView(Viewer):
                 raise param.Skip
             return function(*values)
 
-        return pn.pane.Markdown(pn.bind(text, *dependencies, self.param.shown), **options)
+        return pane(pn.bind(text, *dependencies, self.param.shown), **options)
 
 
 class TreadView(TabView):
@@ -118,7 +118,7 @@ class TreadView(TabView):
             self._image_pane,
             pn.Row(pn.pane.HoloViews(t_map, linked_axes=False), pn.pane.HoloViews(it_map, linked_axes=False),
                    sizing_mode="stretch_width"),
-            self._markdown(self._summary, self.param.tread_result, self.param.units,
+            self._text(pn.pane.Markdown, self._summary, self.param.tread_result, self.param.units,
                            sizing_mode="stretch_width", height=80),
             sizing_mode="stretch_width",
         )
@@ -188,7 +188,7 @@ class FootprintView(TabView):
             pn.pane.HoloViews(p_map, linked_axes=False, max_width=900),
             pn.Row(pn.pane.HoloViews(g_map, linked_axes=False), pn.pane.HoloViews(r_map, linked_axes=False),
                    sizing_mode="stretch_width"),
-            self._markdown(self._notes, self.param.run, sizing_mode="stretch_width", height=50),
+            self._text(pn.pane.Markdown, self._notes, self.param.run, sizing_mode="stretch_width", height=50),
             sizing_mode="stretch_width",
         )
 
@@ -328,7 +328,7 @@ class SpectraView(TabView):
         controls = pn.Param(self.param, parameters=["zone", "kind", "a_weighted", "window", "harmonics"],
                             show_name=False, default_layout=pn.Row, sizing_mode="stretch_width")
         self._layout = pn.Column(controls, pn.pane.HoloViews(plot, linked_axes=False, sizing_mode="stretch_width"),
-                                 self._markdown(self._notes, self.param.run, height=60,
+                                 self._text(pn.pane.Markdown, self._notes, self.param.run, height=60,
                                                 sizing_mode="stretch_width"),  # fixed height: no page re-layout
                                  sizing_mode="stretch_width")
 
@@ -399,7 +399,7 @@ class DynamicsView(TabView):
                               notify=state._reject)
         names = [d.param[n] for n in d.basic_names()]
         self._layout = pn.Row(pn.Column("### Inputs (Eq. 1-3)", inputs, width=320),
-                              pn.Column(self._markdown(self._table, *names, d.param.units,
+                              pn.Column(self._text(pn.pane.Markdown, self._table, *names, d.param.units,
                                                        sizing_mode="stretch_width"),
                                         sizing_mode="stretch_width"),
                               sizing_mode="stretch_width")
@@ -452,10 +452,8 @@ class MechanicsView(TabView):
         self._layout = pn.Row(pn.Column("### Section", inputs, advanced, pn.Row(self.solve_button, self.progress),
                                         width=320),
                               self._plots, sizing_mode="stretch_width")
-        self._stale = False
-        state.param.watch(lambda e: self._draw(), ["mechanics_result"])
-        state.operating.param.watch(lambda e: self._draw(), ["units"])
-        self.param.watch(lambda e: self._draw() if e.new and self._stale else None, "shown")
+        self._follow(state)
+        self.param.watch(lambda e: self._draw(), ["mechanics_result", "units"])  # while shown (see TabView)
 
     async def _clicked(self, event):
         await self.solve()
@@ -480,10 +478,6 @@ class MechanicsView(TabView):
         result = self.state.mechanics_result
         if result is None:
             return
-        if not self.shown:  # drawn when the tab is shown (see TabView)
-            self._stale = True
-            return
-        self._stale = False
         units = _units(self.state)
         mm = du.label(units, "small_length")
         rib, single, frf = result["rib"], result["single"], result["frf"]
@@ -552,13 +546,11 @@ class ReportView(TabView):
             "the parameters, tread maps, heatmaps, histories, spectra (interactive Bokeh) and validation notes. "
             "It opens offline. The same report comes headless from `treadex report … --out report.html`.")
 
-        def notes(revision, shown):
-            if not shown:
-                raise param.Skip
+        def notes(revision):
             return "<h4>Validation notes</h4>" + validation_notes(state.run, state.notes)
 
-        self._layout = pn.Column(intro, pn.pane.HTML(pn.bind(notes, state.param.revision, self.param.shown),
-                                                     sizing_mode="stretch_width"), sizing_mode="stretch_width")
+        self._layout = pn.Column(intro, self._text(pn.pane.HTML, notes, state.param.revision, sizing_mode="stretch_width"),
+                                 sizing_mode="stretch_width")
 
     def __panel__(self):
         return self._layout
