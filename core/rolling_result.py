@@ -43,14 +43,29 @@ class RollingResult:
 
     @cached_property
     def equilibrium_error(self):
-        """max |Σ P·A − F_t| / F_t over 65 frames spread over the run [-].
+        """max |Σ P·A − F_t| / F_t over 65 frames spread over the run [-] (see :meth:`equilibrium_errors`)."""
+        steps = np.unique(np.linspace(0, self.kinematics.steps - 1, 65).round().astype(int))
+        return float(np.max(self.equilibrium_errors(steps)))
+
+    def equilibrium_errors(self, steps):
+        """|Σ P·A − F_t| / F_t of the frames at the given steps, Eq. 5 [-].
 
         The frames are rebuilt by direct slicing (:meth:`frames`), independently of
         the FFT sums that gave P_avg, so this checks Eq. 5 rather than restating it.
+
+        Parameters
+        ----------
+        steps : int or sequence of int
+            Time steps, each in [0, steps − 1].
+
+        Returns
+        -------
+        numpy.ndarray
+            Relative error of the total force at each step [-].
         """
-        steps = np.unique(np.linspace(0, self.kinematics.steps - 1, 65).round().astype(int))
+        steps = np.array([self._check_step(k) for k in np.atleast_1d(steps)], dtype=int)
         totals = self._frames_at(steps).sum(axis=(1, 2)) * self.setup.area
-        return float(np.max(np.abs(totals - self.setup.load)) / self.setup.load)
+        return np.abs(totals - self.setup.load) / self.setup.load
 
     def _check_step(self, step):
         if isinstance(step, bool) or int(step) != step or not 0 <= step < self.kinematics.steps:

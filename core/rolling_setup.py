@@ -108,8 +108,8 @@ class RollingRun:
         The method is quasi-static (below :attr:`tread_natural_frequency`): the force
         field at each tread position does not depend on the speed, which only sets the
         time step dt = dx / V. So the histories of a run of the same rolled distance at
-        ``speed`` are these ones, resampled in time; nothing is rolled again, and the
-        equilibrium check is shared. The Nyquist and quasi-static checks are made
+        ``speed`` are these ones, resampled in time; nothing is rolled again, and an
+        equilibrium check already made is shared. The Nyquist and quasi-static checks are made
         again (warnings as in :func:`simulate_rolling`).
 
         Parameters
@@ -126,7 +126,8 @@ class RollingRun:
                                        old.circumference, old.steps, old.patch_rows)
         caught = _sampling_warnings(kinematics, self.upper_frequency, self.compound)
         result = dataclasses.replace(self.result, kinematics=kinematics)
-        vars(result)["equilibrium_error"] = self.result.equilibrium_error  # frames do not depend on the speed
+        if "equilibrium_error" in vars(self.result):  # already checked: the frames do not depend on the speed
+            vars(result)["equilibrium_error"] = self.result.equilibrium_error
         return dataclasses.replace(self, result=result, warnings=caught)
 
     def dominant_frequency(self, zone="leading"):

@@ -1,5 +1,7 @@
 """The rolling engine on plain arrays: fast path against the oracle and closed forms."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -83,6 +85,13 @@ def test_equilibrium_at_every_step():
     assert result.equilibrium_error <= 1e-9
     for k in (0, 57, kin.steps - 1):
         assert result.frame(k).sum() * DX * DX == pytest.approx(2000.0, rel=1e-9)
+    errors = result.equilibrium_errors([0, 57, kin.steps - 1])
+    assert errors.shape == (3,) and errors.max() <= 1e-9
+    assert result.equilibrium_errors(57)[0] == pytest.approx(abs(result.frame(57).sum() * DX * DX - 2000) / 2000, abs=1e-15)
+    off = dataclasses.replace(result, p_avg=result.p_avg * 1.01)  # a wrong P_avg breaks Eq. 5 by its share of G·T
+    assert off.equilibrium_errors([57])[0] > 1e-3 and off.equilibrium_error > 1e-3
+    with pytest.raises(TreadexError, match="step"):
+        result.equilibrium_errors([kin.steps])
 
 
 def test_slick_on_smooth_road_gives_flat_histories():

@@ -177,3 +177,16 @@ def test_a_faster_retimed_run_warns_about_nyquist_like_a_new_run():
     assert retimed.warnings == tuple(str(w.message) for w in caught)
     with pytest.raises(TreadexError, match="speed: must be .*-1"):
         run.at_speed(-1.0)
+
+
+def test_retiming_shares_an_equilibrium_check_once_made_and_stays_lazy_before():
+    tread = single_pitch_tread(dx=5e-3, pitch_rows=10, pitches=20, cols=24)
+    footprint = parametric_footprint(0.12, 0.12, tread.dx, tread.dy)
+    road = random_road(1.2, 0.13, tread.dx, mpd=0.8e-3, seed=2)
+    run = simulate_rolling(tread, footprint, road, 3000.0, 10.0, options=RollingOptions(upper_frequency=500))
+    lazy = run.at_speed(12.0)
+    assert "equilibrium_error" not in vars(lazy.result)  # a speed change does not pay for the check
+    checked = run.result.equilibrium_error
+    shared = run.at_speed(14.0)
+    assert vars(shared.result)["equilibrium_error"] == checked
+    assert lazy.result.equilibrium_error == pytest.approx(checked, abs=1e-15)
