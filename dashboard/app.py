@@ -28,9 +28,16 @@ def create_app(pattern=None):
     """Build one session's state, sidebar sections and main views in a BootstrapTemplate (no CDN fonts)."""
     pn.extension("tabulator", notifications=True, throttled=True)
     hv.extension("bokeh", logo=False)
-    state = AppState(notify=_notifier("error"), warn=_notifier("warning"), pattern=pattern,
-                     batch=lambda: pn.io.hold(freeze=True))
-    views = {
+    views = {}
+
+    def batch():
+        # Each HoloViews redraw ends a document freeze with a walk of the page's model graph; one
+        # outer freeze makes them one walk. A tab whose figures update in place walks nothing,
+        # and a freeze would cost it one walk.
+        return pn.io.hold(freeze=not all(view.updates_in_place for view in views.values() if view.shown))
+
+    state = AppState(notify=_notifier("error"), warn=_notifier("warning"), pattern=pattern, batch=batch)
+    views |= {
         "Tread": TreadView(state),
         "Footprint": FootprintView(state),
         "Time histories": HistoryView(state),
@@ -62,7 +69,7 @@ def create_app(pattern=None):
         # a served page: solve the FE section once it has loaded. (Unserved, Panel would run
         # the coroutine at once on a new event loop that it never closes.)
         pn.state.onload(views["Tread mechanics"].solve)
-    template.state = state  # for tests and the benchmark
+    template.state, template.views = state, views  # for tests and the benchmark
     return template
 
 

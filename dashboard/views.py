@@ -22,6 +22,7 @@ from core.tread_dynamics import discretise, wave_speed_from_density
 
 from . import plots
 from .forms import SettingsForm
+from .live_plot import LivePlot
 from . import units as du
 
 
@@ -64,6 +65,9 @@ class TabView(Viewer):
     selected_region = param.Parameter(default=None, precedence=-1, doc="The picked groove region, as last shown.")
     mechanics_result = param.Parameter(default=None, precedence=-1, doc="The FE results, as last shown.")
     units = param.String(default="SI", precedence=-1, doc="The unit system, as last shown.")
+
+    #: True if every figure of the tab updates in place (no HoloViews redraw, see live_plot).
+    updates_in_place = False
 
     _followed = ("run", "tread_result", "footprint_result", "selected_region", "mechanics_result")
 
@@ -168,29 +172,40 @@ class FootprintView(TabView):
     fixed_colours = param.Boolean(default=True, precedence=2,
                                   doc="Keep the P colour range fixed over the run (max of the run).")
 
+    updates_in_place = True
+
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
         self._follow(state)
         self._sync_steps()
         self.param.watch(lambda e: self._sync_steps(), "run")  # before the plots below: bounds first
-        self.tap = hv.streams.Tap(transient=True)
-        self.tap.add_subscriber(self._tapped)
-        p_map = hv.DynamicMap(self._p_map, streams=[
-            hv.streams.Params(parameterized=self, parameters=["run", "units", "step", "fixed_colours"]), self.tap])
-        units = self.param.units
-        g_map = hv.DynamicMap(pn.bind(self._g_map, self.param.footprint_result, units))
-        r_map = hv.DynamicMap(pn.bind(self._r_map, self.param.run, units, self.param.step))
+        # in place: a new step or road changes only arrays, the colour range and the title (see live_plot)
+        self.p_map = LivePlot(on_tap=self._tapped)
+        self.g_map, self.r_map = LivePlot(), LivePlot()
+        self.param.watch(lambda *events: self._draw_run(), ["run", "units", "step", "fixed_colours"])
+        self.param.watch(lambda *events: self._draw_footprint(), ["footprint_result", "units"])
+        self._draw_run()
+        self._draw_footprint()
         self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop",
                                                    sizing_mode="stretch_width", show_value=True)
         self._layout = pn.Column(
             pn.Row(self.player, pn.widgets.Checkbox.from_param(self.param.fixed_colours)),
-            pn.pane.HoloViews(p_map, linked_axes=False, max_width=900),
-            pn.Row(pn.pane.HoloViews(g_map, linked_axes=False), pn.pane.HoloViews(r_map, linked_axes=False),
-                   sizing_mode="stretch_width"),
-            self._text(pn.pane.Markdown, self._notes, self.param.run, sizing_mode="stretch_width", height=50),
+            self.p_map.pane,
+            pn.Row(self.g_map.pane, self.r_map.pane, sizing_mode="stretch_width"),
+            self._text(pn.pane.Markdown, self._notes, self.param.run, self.param.step, sizing_mode="stretch_width",
+                       height=50),
             sizing_mode="stretch_width",
         )
+
+    def _draw_run(self):
+        if self.run is not None:
+            self.p_map.show(self._p_map(self.run, self.units, self.step, self.fixed_colours))
+            self.r_map.show(self._r_map(self.run, self.units, self.step))
+
+    def _draw_footprint(self):
+        if self.footprint_result is not None:
+            self.g_map.show(self._g_map(self.footprint_result, self.units))
 
     def _sync_steps(self):
         if self.state.run is None:
@@ -201,9 +216,8 @@ class FootprintView(TabView):
         if self.step > last:
             self.step = last
 
-    def _p_map(self, run, units, step, fixed_colours, x=None, y=None):
+    def _p_map(self, run, units, step, fixed_colours):
         fixed = fixed_colours
-        run, units = self.state.run, _units(self.state)
         step = min(step, run.kinematics.steps - 1)
         frame = du.from_si(units, "pressure", run.result.frame(step))
         label = du.label(units, "pressure")
@@ -222,13 +236,11 @@ class FootprintView(TabView):
             return image * hv.Points((y, x)).opts(color="cyan", size=9, marker="x")
         return image
 
-    def _g_map(self, footprint_result, units):
-        fp, units = self.state.footprint_result, _units(self.state)
+    def _g_map(self, fp, units):
         return plots.patch_image(fp.G, fp.dx, fp.dy, units, "G (global distribution, mean 1 on contact)", "G [-]",
                                  height=300)
 
     def _r_map(self, run, units, step):
-        run, units = self.state.run, _units(self.state)
         step = min(step, run.kinematics.steps - 1)
         n = run.footprint.shape[0]
         rows = step + n - 1 - np.arange(n)  # road row under each patch row (core.kinematics)
@@ -245,12 +257,13 @@ class FootprintView(TabView):
         if cell is not None:
             self.state.add_probe(*cell)
 
-    def _notes(self, revision):
-        run = self.state.run
+    def _notes(self, run, step):
         k = run.kinematics
+        step = min(step, k.steps - 1)
+        error = run.result.equilibrium_errors(step)[0]  # of the frame shown: one frame, not the run's 65
         return (f"dt = {k.time_step * 1e6:.3g} µs (one element per step), {k.steps} steps, Nyquist "
-                f"{k.nyquist:.4g} Hz, resolution {k.frequency_resolution:.3g} Hz. Equilibrium error "
-                f"{run.result.equilibrium_error:.2e}. Row 0 of every map is the leading edge (top).")
+                f"{k.nyquist:.4g} Hz, resolution {k.frequency_resolution:.3g} Hz. Equilibrium at step {step}: "
+                f"|ΣP·A − F|/F = {error:.2e}. Row 0 of every map is the leading edge (top).")
 
     def __panel__(self):
         return self._layout

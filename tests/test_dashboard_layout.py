@@ -48,3 +48,35 @@ def test_a_collapsed_card_renders_its_content_when_first_opened():
     card.collapsed = True
     card.collapsed = False
     assert list(card.objects) == [content]  # opened once, kept
+
+
+@pytest.mark.filterwarnings(
+    "ignore:The inplace keyword in DataFrame.reset_index is deprecated:pandas.errors.Pandas4Warning"
+)
+def test_a_new_road_or_step_on_the_footprint_tab_changes_no_model_graph(monkeypatch):
+    """Bokeh walks the page's whole model graph after a graph change (30-60 ms); a new road must not cause one."""
+    from bokeh.document.models import DocumentModelManager
+
+    from dashboard.app import create_app
+
+    doc = Document()
+    with set_curdoc(doc):
+        template = create_app()
+        template.server_doc(doc)
+        state = template.state
+        tabs = next(o for o in template.main if isinstance(o, Tabs))
+        tabs.active = 1  # Footprint
+        # a text pane's first update after rendering re-sets its stylesheets (Panel), one walk each
+        state.road.seed += 1
+        template.views["Footprint"].step = 10
+        walks = []
+        recompute = DocumentModelManager.recompute
+        monkeypatch.setattr(DocumentModelManager, "recompute", lambda self: walks.append(1) or recompute(self))
+        revision = state.revision
+        state.road.seed += 1
+        template.views["Footprint"].step = 30
+        assert state.revision == revision + 1 and walks == []
+        tabs.active = 2  # Time histories: HoloViews redraws, batched under one freeze
+        walks.clear()
+        state.road.seed += 1
+        assert len(walks) == 1

@@ -3,8 +3,10 @@
 import holoviews as hv
 import numpy as np
 import pytest
+from bokeh.events import Tap
+from bokeh.models import ColorBar
 
-from core.units import MILLIMETRE
+from core.units import MILLIMETRE, PSI
 from dashboard.state import AppState
 from dashboard.views import DynamicsView, FootprintView, HistoryView, RegionTable, SpectraView, TreadView, status_html
 
@@ -29,8 +31,10 @@ def test_tapping_the_p_map_adds_a_probe_at_that_element():
     row, col = 10, 30
     x = (fp.shape[0] / 2 - row - 0.5) * fp.dx / MILLIMETRE
     y = (col + 0.5 - fp.shape[1] / 2) * fp.dy / MILLIMETRE
-    view.tap.event(x=y, y=x)  # plot x is lateral, plot y is forward
+    figure = view.p_map.figure
+    figure._trigger_event(Tap(figure, x=y, y=x))  # as Bokeh delivers a tap; plot x is lateral, plot y is forward
     assert state.run.result.setup.probes == ((row, col),)
+    assert len(view.p_map.figure.renderers) == 2  # the P map now marks the probe
     history = HistoryView(state)
     assert "probe 10,30" in history.param.zones.objects and "probe 10,30" in history.zones
 
@@ -43,6 +47,37 @@ def test_the_player_steps_through_the_run(state):
     image = frame if isinstance(frame, hv.Image) else frame.get(0)
     # dimension_values runs bottom-up; flipped, row 0 (leading edge) is the top row of the frame
     np.testing.assert_allclose(image.dimension_values(2, flat=False)[::-1], state.run.result.frame(100))
+
+
+def _shown_pressure(view):
+    """The P map's pixels as the page draws them, row 0 = leading edge, in display units."""
+    renderer = view.p_map.figure.renderers[0]
+    return np.asarray(renderer.data_source.data["image"][0])[::-1]
+
+
+def test_the_footprint_maps_follow_steps_and_roads_in_place_and_redraw_for_units():
+    state = AppState()
+    view = FootprintView(state)
+    figures = (view.p_map.figure, view.r_map.figure, view.g_map.figure)
+    view.step = 40
+    np.testing.assert_allclose(_shown_pressure(view), state.run.result.frame(40), rtol=1e-6)  # Pa
+    assert "step 40" in view.p_map.figure.title.text and "step 40" in view.r_map.figure.title.text
+    road = state.run.result.setup.R_road.copy()
+    state.road.seed += 1
+    assert not np.array_equal(state.run.result.setup.R_road, road)
+    np.testing.assert_allclose(_shown_pressure(view), state.run.result.frame(40), rtol=1e-6)
+    assert (view.p_map.figure, view.r_map.figure, view.g_map.figure) == figures  # updated in place
+    state.operating.units = "US"
+    assert all(live.redraws == 2 for live in (view.p_map, view.r_map, view.g_map))
+    assert view.p_map.figure.select_one(ColorBar).title == "P [psi]"
+    np.testing.assert_allclose(_shown_pressure(view), state.run.result.frame(40) / PSI, rtol=1e-6)
+
+
+def test_the_footprint_notes_check_the_equilibrium_of_the_step_shown(state):
+    view = FootprintView(state)
+    view.step = 25
+    error = state.run.result.equilibrium_errors(25)[0]
+    assert f"Equilibrium at step 25: |ΣP·A − F|/F = {error:.2e}" in view._notes(state.run, 25)
 
 
 def test_every_spectrum_kind_draws(state):

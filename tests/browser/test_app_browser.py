@@ -1,6 +1,7 @@
 """The app in real headless chromium: load, upload, annotate, speed, report, project, errors, isolation."""
 
 import json
+import re
 
 import imageio.v3 as iio
 import numpy as np
@@ -55,6 +56,18 @@ def test_clicking_a_region_and_setting_a_ratio_changes_t_and_the_table(app):
     app.wait_revision_above(revision)
     assert float(app.attr("t-mean")) > before + 1e-3
     expect(app.page.locator(".tabulator-row").first).to_contain_text("0.5", timeout=30_000)
+
+
+def test_clicking_the_p_map_adds_a_probe_to_the_histories(app):
+    app.tab("Footprint")
+    app.page.wait_for_timeout(1500)
+    revision = app.revision()
+    app.click_data("P at step", 0.0, 0.0)  # the element at the patch centre
+    app.wait_revision_above(revision)
+    app.tab("Time histories")
+    chosen = app.page.locator(".choices__list--multiple .choices__item").filter(has_text=re.compile(r"probe \d+,\d+"))
+    expect(chosen.first).to_be_visible(timeout=30_000)  # the new probe is plotted
+    assert app.console_errors == []
 
 
 def test_changing_the_speed_moves_the_spectral_peak(app):
