@@ -2,12 +2,19 @@
 
 Starts ``panel serve dashboard/app.py`` on a free localhost port, opens it in
 Debian's headless chromium, then changes the speed and the road seed N times
-each (default 20) at the default 1 mm elements. Each sample is the wall time from
-committing the value (Enter in the slider's box) until the page shows the new
-result revision (the status line is sent with the plot updates of that
-revision). The speed is changed with the Spectra tab open, the seed with the
-Footprint tab open, so the timed update includes redrawing those plots. Prints
-the median and p95 per input; ``--json`` prints one object.
+each (default 20) at the default 1 mm elements. The speed is changed with the
+Spectra tab open, the seed with the Footprint tab open, so the timed update
+includes redrawing those plots.
+
+Each sample is timed in the page, by the page's own clock: from the Enter
+keydown that commits the value in the slider's box to the start of the second
+animation frame after the page shows the new result revision. The status line
+comes in the same message as the plot updates, and Bokeh repaints its plots in
+the next animation frame, so by then they are painted. The page is not polled
+while the server computes (a MutationObserver notices the revision), so the
+benchmark takes no CPU from the server. The driver's wall time, from pressing
+Enter to Playwright seeing the painted revision, is printed too. Prints the median and p95 per input;
+``--json`` prints one object.
 
     .venv/bin/python tests/benchmarks/bench_dashboard.py [--repeats 20] [--json]
 """
@@ -48,25 +55,69 @@ def _serve():
     raise RuntimeError("panel serve did not start")
 
 
+#: Records, by the page clock, every Enter keydown and, for each result revision, the animation
+#: frame after the one that first shows it. A MutationObserver on the status line's shadow root
+#: notices the revision: nothing polls the page while the server computes.
+PAGE_CLOCK_JS = """() => new Promise((ready) => {
+  const clock = window.__treadex = {enters: [], frames: {}, revision: null};
+  window.addEventListener('keydown', (event) => {
+    if (event.key === 'Enter') clock.enters.push(performance.now());
+  }, true);
+  const rootOf = (root) => {
+    if (root.querySelector('.treadex-status')) return root;
+    for (const host of root.querySelectorAll('*')) {
+      if (host.shadowRoot) { const inner = rootOf(host.shadowRoot); if (inner) return inner; }
+    }
+    return null;
+  };
+  const watch = (root) => {
+    const read = () => {
+      const element = root.querySelector('.treadex-status');
+      const revision = element && element.getAttribute('data-revision');
+      if (revision === null || revision === clock.revision) return;
+      clock.revision = revision;
+      requestAnimationFrame(() => requestAnimationFrame((now) => { clock.frames[revision] = now; }));
+    };
+    new MutationObserver(read).observe(root, {subtree: true, childList: true, attributes: true, characterData: true});
+    read();
+    ready();
+  };
+  const find = () => { const root = rootOf(document); root ? watch(root) : setTimeout(find, 100); };
+  find();
+})"""
+
+
 def _revision(page):
-    return int(page.locator(".treadex-status").get_attribute("data-revision"))
+    return int(page.evaluate("() => window.__treadex.revision"))
 
 
 def _timed_change(page, css, value):
+    """(page-clock latency, driver wall time) of one committed change [s]."""
     before = _revision(page)
     box = page.locator(f".{css} input.bk-input").first
     box.fill(str(value))
     start = time.perf_counter()
     box.press("Enter")
-    while _revision(page) <= before:
-        page.wait_for_timeout(5)
-    return time.perf_counter() - start
+    page.wait_for_function(f"() => Object.keys(window.__treadex.frames).some((r) => +r > {before})",
+                           timeout=60_000)
+    wall = time.perf_counter() - start
+    enter, painted = page.evaluate(f"""() => {{
+        const clock = window.__treadex;
+        const revision = Math.max(...Object.keys(clock.frames).map(Number).filter((r) => r > {before}));
+        return [clock.enters.at(-1), clock.frames[revision]];
+    }}""")
+    return (painted - enter) / 1e3, wall
 
 
 def _summary(samples):
     ordered = sorted(samples)
     return {"median_s": statistics.median(ordered), "p95_s": ordered[min(len(ordered) - 1, int(0.95 * len(ordered)))],
             "n": len(ordered)}
+
+
+def _summaries(samples):
+    page, wall = zip(*samples)
+    return {**_summary(page), "driver": _summary(wall)}
 
 
 def main(argv=None):
@@ -83,6 +134,7 @@ def main(argv=None):
             page = browser.new_page(viewport={"width": 1400, "height": 1000})
             page.goto(url, timeout=120_000)
             page.locator(".treadex-status[data-peak]").wait_for(timeout=120_000)
+            page.evaluate(PAGE_CLOCK_JS)
             page.wait_for_timeout(8000)  # let the start-up FE solve finish
             page.locator(".bk-tab").filter(has_text="Spectra").first.click()  # the plot a speed change redraws
             page.wait_for_timeout(2000)
@@ -96,13 +148,15 @@ def main(argv=None):
     finally:
         process.terminate()
         process.wait(timeout=10)
-    result = {"speed": _summary(speed), "road_seed": _summary(seed), "element_mm": 1.0, "target_median_s": 0.3}
+    result = {"speed": _summaries(speed), "road_seed": _summaries(seed), "element_mm": 1.0, "target_median_s": 0.3}
     if args.json:
         print(json.dumps(result))
     else:
+        print("Enter keydown to painted plots, page clock (target median 0.3 s); driver wall time in brackets")
         for name in ("speed", "road_seed"):
-            r = result[name]
-            print(f"{name:10s} median {r['median_s']:.3f} s   p95 {r['p95_s']:.3f} s   (n = {r['n']}, target median 0.3 s)")
+            r, d = result[name], result[name]["driver"]
+            print(f"{name:10s} median {r['median_s']:.3f} s   p95 {r['p95_s']:.3f} s   (n = {r['n']})   "
+                  f"[driver median {d['median_s']:.3f} s, p95 {d['p95_s']:.3f} s]")
     return 0
 
 
