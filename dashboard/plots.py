@@ -15,11 +15,17 @@ leave it to the plot: a pane's own sizing mode would hold only until the first
 update and then flip, re-laying out the page.
 """
 
+import bokeh.core.validation
 import holoviews as hv
 import holoviews.plotting.bokeh  # noqa: F401 - registers the backend that .opts() needs
 import numpy as np
+from bokeh.core.validation.warnings import FIXED_SIZING_MODE
 
 hv.Store.set_current_backend("bokeh")
+# Maps are sized by their frame (frame_width/frame_height at the physical aspect) and HoloViews marks
+# them sizing_mode="fixed" with no outer width/height; Bokeh lays them out at that frame size, but its
+# W-1005 check reads only the outer size and would log a false warning for every map of every session.
+bokeh.core.validation.silence(FIXED_SIZING_MODE, True)
 
 from . import units as du
 
@@ -51,7 +57,7 @@ def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None, 
         kdims=[hv.Dimension("y", label=f"lateral y [{unit}]"), hv.Dimension("x", label=f"x forward [{unit}] — {LEADING}")],
         vdims=[hv.Dimension("value", label=clabel)],
     )
-    opts = dict(cmap=cmap, colorbar=True, title=f"{title} · leading edge at the top", tools=["hover", "tap"],
+    opts = dict(cmap=cmap, colorbar=True, title=f"{title} · leading edge ↑", tools=["hover", "tap"],
                 # the physical aspect as a frame aspect: HoloViews re-derives a data aspect on every update
                 aspect=(bounds[2] - bounds[0]) / (bounds[3] - bounds[1]), frame_height=height, clabel=clabel,
                 framewise=True)

@@ -3,7 +3,9 @@
 Every plot is a ``hv.DynamicMap`` bound to the state result it draws (``tread_result``,
 ``run`` ...), the units and the view's own parameters, held by one pane for the
 session: updates stream into the existing Bokeh figure, so zoom and pan survive a
-re-run, and a speed change leaves the tread plots alone.
+re-run, and a speed change leaves the tread plots alone. The Footprint maps, which
+change with every Player step and every new road, are :class:`~dashboard.live_plot.LivePlot`
+figures instead: drawn by HoloViews once, then updated in place.
 """
 
 import asyncio
@@ -187,7 +189,8 @@ class FootprintView(TabView):
         self.param.watch(lambda *events: self._draw_footprint(), ["footprint_result", "units"])
         self._draw_run()
         self._draw_footprint()
-        self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop",
+        # 110 px: Panel's default 80 px clips the loop-policy buttons under the value label
+        self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop", height=110,
                                                    sizing_mode="stretch_width", show_value=True)
         self._layout = pn.Column(
             pn.Row(self.player, pn.widgets.Checkbox.from_param(self.param.fixed_colours)),
@@ -226,7 +229,7 @@ class FootprintView(TabView):
             clim = (0, float(du.from_si(units, "pressure", np.max(run.result.p_avg)) * run.footprint.g_max * 1.2))
         t = run.result.time[step]
         image = plots.patch_image(frame, run.footprint.dx, run.footprint.dy, units,
-                                  f"P at step {step} (t = {t * 1e3:.2f} ms), Eq. 7 — tap to add a probe",
+                                  f"P at step {step} (t = {t * 1e3:.2f} ms), Eq. 7 · tap adds a probe",
                                   f"P [{label}]", cmap="inferno", clim=clim, height=400)
         probes = run.result.setup.probes
         if probes:
@@ -237,7 +240,7 @@ class FootprintView(TabView):
         return image
 
     def _g_map(self, fp, units):
-        return plots.patch_image(fp.G, fp.dx, fp.dy, units, "G (global distribution, mean 1 on contact)", "G [-]",
+        return plots.patch_image(fp.G, fp.dx, fp.dy, units, "G (global distribution, mean 1)", "G [-]",
                                  height=300)
 
     def _r_map(self, run, units, step):
@@ -246,7 +249,7 @@ class FootprintView(TabView):
         rows = step + n - 1 - np.arange(n)  # road row under each patch row (core.kinematics)
         R = run.result.setup.R_road[rows] * run.footprint.mask
         return plots.patch_image(du.from_si(units, "pressure", R), run.footprint.dx, run.footprint.dy, units,
-                                 f"R (road texture pressure) at step {step}", f"R [{du.label(units, 'pressure')}]",
+                                 f"R (road texture) at step {step}", f"R [{du.label(units, 'pressure')}]",
                                  cmap="magma", height=300)
 
     def _tapped(self, x=None, y=None):
