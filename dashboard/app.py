@@ -39,7 +39,7 @@ def create_app(pattern=None):
     state = AppState(notify=_notifier("error"), warn=_notifier("warning"), pattern=pattern, batch=batch)
     views |= {
         "Tread": TreadView(state),
-        "Footprint": FootprintView(state),
+        "Footprint": FootprintView(state, shown=False),  # its maps are drawn when it is first shown
         "Time histories": HistoryView(state),
         "Spectra": SpectraView(state),
         "Tread dynamics": DynamicsView(state),

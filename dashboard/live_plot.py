@@ -4,12 +4,15 @@ A ``hv.DynamicMap`` redraws under a Bokeh document freeze, and when the freeze
 ends Bokeh walks the whole page's model graph: 30-60 ms at the app's ~300 models,
 for every step the Player shows and every new road. New arrays in the figure's
 data sources, a new colour range and a new title change no model reference, so
-Bokeh walks nothing. Any other change (units, grid, labels, colour map, a first
-mark) draws the figure afresh with HoloViews.
+Bokeh walks nothing. Any other change (units, grid, labels, options, colour map,
+a first mark) draws the figure afresh with HoloViews.
 
-Only ``hv.Image`` and ``hv.Points`` layers are updated in place; they are what the
-patch maps are made of (:func:`dashboard.plots.patch_image`).
+Supported: an ``hv.Image``, alone or overlaid with ``hv.Points`` marks, with a
+fixed ``clim`` or one taken from the data, as :func:`dashboard.plots.patch_image`
+builds them.
 """
+
+import contextlib
 
 import holoviews as hv
 import numpy as np
@@ -25,27 +28,45 @@ def _layers(element):
     return list(element) if isinstance(element, hv.Overlay) else [element]
 
 
-def _options(layer):
-    return {**layer.opts.get("plot").kwargs, **layer.opts.get("style").kwargs}
+def _options(element):
+    return {**element.opts.get("plot").kwargs, **element.opts.get("style").kwargs}
+
+
+def _signature(element, options):
+    fixed = {k: repr(v) for k, v in options.items() if k not in ("title", "clim")}
+    return (type(element), element.label, element.group, bool(options.get("title")), "clim" in options,
+            tuple(sorted(fixed.items())))
 
 
 def _layout(element):
-    """What must match for an in-place update: layer kinds, dimensions, grids and options but title and clim."""
-    signature = []
+    """What must match for an in-place update: kinds, labels, dimensions, grids and options but title and clim."""
+    signature = [_signature(element, _options(element)) if isinstance(element, hv.Overlay) else None]
     for layer in _layers(element):
-        options = _options(layer)
-        fixed_range = "clim" in options
-        options = sorted((k, repr(v)) for k, v in options.items() if k not in ("title", "clim"))
         grid = (layer.bounds.lbrt(), np.shape(layer.data)) if isinstance(layer, hv.Image) else None
-        signature.append((type(layer), tuple(d.label for d in layer.dimensions()), grid, fixed_range, tuple(options)))
+        dimensions = tuple((d.label, d.range) for d in layer.dimensions())
+        signature.append((_signature(layer, _options(layer)), dimensions, grid))
     return tuple(signature)
 
 
 def _colour_range(values, clim):
-    low, high = clim if clim is not None else (float(np.nanmin(values)), float(np.nanmax(values)))
+    if clim is not None:
+        low, high = clim
+    else:
+        finite = values[np.isfinite(values)]
+        if finite.size == 0:
+            return None, None  # as HoloViews: no range, the mapper's own
+        low, high = float(finite.min()), float(finite.max())
     if low == high:
         low, high = low - _ZERO_RANGE_PAD, high + _ZERO_RANGE_PAD
     return low, high
+
+
+def show_together(*shown):
+    """Show each ``(live_plot, element)``; redraws, which change the model graph, share one freeze (one walk)."""
+    redraw = any(live.redraws_for(element) for live, element in shown)
+    with pn.io.hold(freeze=True) if redraw and pn.state.curdoc is not None else contextlib.nullcontext():
+        for live, element in shown:
+            live.show(element)
 
 
 class LivePlot:
@@ -57,6 +78,11 @@ class LivePlot:
         self.redraws = 0  #: how many times a figure was drawn afresh (tests read it)
         self._on_tap = on_tap
         self._layout = None
+        self._plot = None
+
+    def redraws_for(self, element):
+        """True if showing ``element`` draws a new figure (a layout change), False if it updates in place."""
+        return _layout(element) != self._layout
 
     def show(self, element):
         """Show ``element``: in place if only values, colour ranges, title or marks moved, else drawn afresh."""
@@ -64,12 +90,15 @@ class LivePlot:
         if layout == self._layout:
             self._update(element)
             return
-        figure = hv.render(element, backend="bokeh")
+        old, self._plot = self._plot, hv.renderer("bokeh").get_plot(element)
+        figure = self._plot.state
         if self._on_tap is not None:
             figure.on_event(Tap, lambda event: self._on_tap(x=event.x, y=event.y))
         self.figure, self._layout = figure, layout
         self.redraws += 1
         self.pane.object = figure
+        if old is not None:
+            old.cleanup()  # HoloViews keeps a plot alive for the session until it is cleaned up
 
     def _update(self, element):
         renderers = [r for r in self.figure.renderers if isinstance(r, GlyphRenderer)]
@@ -85,6 +114,6 @@ class LivePlot:
             else:
                 x, y = (d.name for d in layer.kdims)
                 renderer.data_source.data = {x: layer.dimension_values(0), y: layer.dimension_values(1)}
-        titles = [t for t in (_options(layer).get("title") for layer in layers) if t]
+        titles = [t for t in (_options(layer).get("title") for layer in [element, *layers]) if t]
         if titles:
             self.figure.title.text = titles[0]

@@ -24,7 +24,7 @@ from core.tread_dynamics import discretise, wave_speed_from_density
 
 from . import plots
 from .forms import SettingsForm
-from .live_plot import LivePlot
+from .live_plot import LivePlot, show_together
 from . import units as du
 
 
@@ -185,10 +185,10 @@ class FootprintView(TabView):
         # in place: a new step or road changes only arrays, the colour range and the title (see live_plot)
         self.p_map = LivePlot(on_tap=self._tapped)
         self.g_map, self.r_map = LivePlot(), LivePlot()
-        self.param.watch(lambda *events: self._draw_run(), ["run", "units", "step", "fixed_colours"])
-        self.param.watch(lambda *events: self._draw_footprint(), ["footprint_result", "units"])
-        self._draw_run()
-        self._draw_footprint()
+        self.param.watch(lambda *events: self._draw(run=True), ["run", "units", "step", "fixed_colours"])
+        self.param.watch(lambda *events: self._draw(footprint=True), ["footprint_result", "units"])
+        self.param.watch(lambda event: self._draw(), "shown")  # a first draw when first shown
+        self._draw()
         # 110 px: Panel's default 80 px clips the loop-policy buttons under the value label
         self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop", height=110,
                                                    sizing_mode="stretch_width", show_value=True)
@@ -201,14 +201,19 @@ class FootprintView(TabView):
             sizing_mode="stretch_width",
         )
 
-    def _draw_run(self):
-        if self.run is not None:
-            self.p_map.show(self._p_map(self.run, self.units, self.step, self.fixed_colours))
-            self.r_map.show(self._r_map(self.run, self.units, self.step))
-
-    def _draw_footprint(self):
-        if self.footprint_result is not None:
-            self.g_map.show(self._g_map(self.footprint_result, self.units))
+    def _draw(self, run=False, footprint=False):
+        """Show the maps of the run and/or the footprint; all of them on the first call while shown."""
+        if not self.shown:  # a session need not draw a tab it never opens; pending changes come when shown
+            return
+        if self.p_map.figure is None:
+            run = footprint = True
+        shown = []
+        if run and self.run is not None:
+            shown += [(self.p_map, self._p_map(self.run, self.units, self.step, self.fixed_colours)),
+                      (self.r_map, self._r_map(self.run, self.units, self.step))]
+        if footprint and self.footprint_result is not None:
+            shown.append((self.g_map, self._g_map(self.footprint_result, self.units)))
+        show_together(*shown)
 
     def _sync_steps(self):
         if self.state.run is None:
@@ -253,10 +258,10 @@ class FootprintView(TabView):
                                  cmap="magma", height=300)
 
     def _tapped(self, x=None, y=None):
-        run = self.state.run
+        run = self.run  # as drawn
         if run is None or x is None:
             return
-        cell = plots.patch_cell(y, x, run.footprint.shape, run.footprint.dx, run.footprint.dy, _units(self.state))
+        cell = plots.patch_cell(y, x, run.footprint.shape, run.footprint.dx, run.footprint.dy, self.units)
         if cell is not None:
             self.state.add_probe(*cell)
 

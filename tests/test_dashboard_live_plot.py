@@ -70,3 +70,41 @@ def test_a_tap_on_the_figure_reaches_the_callback_in_data_coordinates_after_a_re
     live.show(_map(RNG.random((6, 5)), "US", units="US"))
     live.figure._trigger_event(Tap(live.figure, x=1.5, y=-2.0))
     assert taps == [(1.5, -2.0)]
+
+
+@pytest.mark.filterwarnings("ignore:All-NaN slice encountered:RuntimeWarning")  # HoloViews' own range of the fresh render
+def test_an_all_nan_image_updates_like_a_fresh_render():
+    live = LivePlot()
+    live.show(_map(RNG.random((6, 5)), "first"))
+    element = _map(np.full((6, 5), np.nan), "empty")
+    live.show(element)
+    assert live.redraws == 1
+    mapper, fresh = live.figure.renderers[0].glyph.color_mapper, hv.render(element).renderers[0].glyph.color_mapper
+    assert (mapper.low, mapper.high) == (fresh.low, fresh.high)
+
+
+def test_redraws_shown_together_walk_the_page_model_graph_once(monkeypatch):
+    import panel as pn
+    from bokeh.document import Document
+    from bokeh.document.models import DocumentModelManager
+    from panel.io.state import set_curdoc
+
+    from dashboard.live_plot import show_together
+
+    doc = Document()
+    with set_curdoc(doc):
+        maps = [LivePlot(), LivePlot()]
+        for live in maps:
+            live.show(_map(RNG.random((6, 5)), "first"))
+        pn.Row(*(live.pane for live in maps)).server_doc(doc)
+        walks = []
+        recompute = DocumentModelManager.recompute
+        monkeypatch.setattr(DocumentModelManager, "recompute", lambda self: walks.append(1) or recompute(self))
+        show_together(*((live, _map(RNG.random((6, 5)), "US", units="US")) for live in maps))
+        assert [live.redraws for live in maps] == [2, 2] and len(walks) == 1
+        walks.clear()
+        show_together(*((live, _map(RNG.random((6, 5)), "US again", units="US")) for live in maps))
+        assert walks == []  # in place: no walk, no freeze
+        for live in maps:  # one by one, each redraw is a walk
+            live.show(_map(RNG.random((6, 5)), "SI", units="SI"))
+        assert len(walks) == 2

@@ -76,8 +76,32 @@ def test_the_footprint_maps_follow_steps_and_roads_in_place_and_redraw_for_units
 def test_the_footprint_notes_check_the_equilibrium_of_the_step_shown(state):
     view = FootprintView(state)
     view.step = 25
-    error = state.run.result.equilibrium_errors(25)[0]
+    setup = state.run.result.setup
+    error = abs(state.run.result.frame(25).sum() * setup.area - setup.load) / setup.load
     assert f"Equilibrium at step 25: |ΣP·A − F|/F = {error:.2e}" in view._notes(state.run, 25)
+
+
+def test_a_hidden_footprint_tab_draws_its_maps_when_first_shown_and_then_follows():
+    state = AppState()
+    view = FootprintView(state, shown=False)
+    assert view.p_map.figure is None and view.g_map.figure is None  # a session need not draw an unopened tab
+    state.road.seed += 1
+    assert view.p_map.figure is None
+    view.shown = True
+    assert all(live.redraws == 1 for live in (view.p_map, view.r_map, view.g_map))
+
+    def road_map():
+        return np.asarray(view.r_map.figure.renderers[0].data_source.data["image"][0])[::-1]  # row 0 leading
+
+    view.step = 30
+    before = road_map()
+    view.step = 31
+    after = road_map()
+    # one step later the road has moved one row back through the patch (leading edge row 0 -> trailing)
+    contact = state.run.footprint.mask.astype(bool)
+    both = contact[:-1] & contact[1:]
+    assert np.abs(before).max() > 0
+    np.testing.assert_allclose(after[1:][both], before[:-1][both], rtol=1e-6)
 
 
 def test_every_spectrum_kind_draws(state):

@@ -13,7 +13,7 @@ comes in the same message as the plot updates, and Bokeh repaints its plots in
 the next animation frame, so by then they are painted. The page is not polled
 while the server computes (a MutationObserver notices the revision), so the
 benchmark takes no CPU from the server. The driver's wall time, from pressing
-Enter to Playwright seeing the painted revision, is printed too. Prints the median and p95 per input;
+Enter to Playwright hearing of the painted revision, is printed too. Prints the median and p95 per input;
 ``--json`` prints one object.
 
     .venv/bin/python tests/benchmarks/bench_dashboard.py [--repeats 20] [--json]
@@ -57,9 +57,10 @@ def _serve():
 
 #: Records, by the page clock, every Enter keydown and, for each result revision, the animation
 #: frame after the one that first shows it. A MutationObserver on the status line's shadow root
-#: notices the revision: nothing polls the page while the server computes.
+#: notices the revision, and ``paintedAfter(revision)`` is a promise of the next one: nothing
+#: polls the page while the server computes.
 PAGE_CLOCK_JS = """() => new Promise((ready) => {
-  const clock = window.__treadex = {enters: [], frames: {}, revision: null};
+  const clock = window.__treadex = {enters: [], frames: {}, revision: null, waiters: [], root: null};
   window.addEventListener('keydown', (event) => {
     if (event.key === 'Enter') clock.enters.push(performance.now());
   }, true);
@@ -70,20 +71,35 @@ PAGE_CLOCK_JS = """() => new Promise((ready) => {
     }
     return null;
   };
-  const watch = (root) => {
-    const read = () => {
-      const element = root.querySelector('.treadex-status');
-      const revision = element && element.getAttribute('data-revision');
-      if (revision === null || revision === clock.revision) return;
-      clock.revision = revision;
-      requestAnimationFrame(() => requestAnimationFrame((now) => { clock.frames[revision] = now; }));
-    };
-    new MutationObserver(read).observe(root, {subtree: true, childList: true, attributes: true, characterData: true});
-    read();
-    ready();
+  const painted = (revision, now) => {
+    clock.frames[revision] = now;
+    const due = clock.waiters.filter((w) => +revision > w.before);
+    clock.waiters = clock.waiters.filter((w) => +revision <= w.before);
+    for (const w of due) w.resolve([clock.enters.at(-1), now, +revision]);
   };
-  const find = () => { const root = rootOf(document); root ? watch(root) : setTimeout(find, 100); };
-  find();
+  const read = () => {
+    const element = clock.root.querySelector('.treadex-status');
+    const revision = element && element.getAttribute('data-revision');
+    if (revision === null || revision === clock.revision) return;
+    clock.revision = revision;
+    requestAnimationFrame(() => requestAnimationFrame((now) => painted(revision, now)));
+  };
+  const watch = (done) => {
+    const root = rootOf(document);
+    if (!root) { setTimeout(() => watch(done), 100); return; }
+    if (clock.observer) clock.observer.disconnect();
+    clock.root = root;
+    clock.observer = new MutationObserver(read);
+    clock.observer.observe(root, {subtree: true, childList: true, attributes: true, characterData: true});
+    read();
+    done();
+  };
+  clock.paintedAfter = (before) => new Promise((resolve, reject) => {
+    if (clock.root.host && !clock.root.host.isConnected) watch(() => {});  // Panel re-rendered the status pane
+    clock.waiters.push({before, resolve});
+    setTimeout(() => reject(new Error(`no revision after ${before} painted within 60 s`)), 60000);
+  });
+  watch(ready);
 })"""
 
 
@@ -96,17 +112,13 @@ def _timed_change(page, css, value):
     before = _revision(page)
     box = page.locator(f".{css} input.bk-input").first
     box.fill(str(value))
+    painted = page.evaluate_handle(f"() => ({{result: window.__treadex.paintedAfter({before})}})")
     start = time.perf_counter()
     box.press("Enter")
-    page.wait_for_function(f"() => Object.keys(window.__treadex.frames).some((r) => +r > {before})",
-                           timeout=60_000)
+    enter, frame, revision = painted.evaluate("(handle) => handle.result")
     wall = time.perf_counter() - start
-    enter, painted = page.evaluate(f"""() => {{
-        const clock = window.__treadex;
-        const revision = Math.max(...Object.keys(clock.frames).map(Number).filter((r) => r > {before}));
-        return [clock.enters.at(-1), clock.frames[revision]];
-    }}""")
-    return (painted - enter) / 1e3, wall
+    assert revision > before
+    return (frame - enter) / 1e3, wall
 
 
 def _summary(samples):
