@@ -26,6 +26,7 @@ References
 .. [3] ASAM OpenCRG 1.2 file format (KRBI/KDBI binary, LRFI/LDFI text).
 """
 
+import functools
 import math
 import warnings
 from dataclasses import dataclass, field
@@ -293,11 +294,7 @@ def random_road(
         raise TreadexError(f"hurst: must lie in (0, 1], got {hurst!r}")
     seed = _seed(seed)
     rng = np.random.default_rng(seed)
-    qx = 2 * np.pi * np.fft.fftfreq(rows, dx)[:, None]
-    qy = 2 * np.pi * np.fft.rfftfreq(cols, dy)[None, :]
-    amplitude = np.sqrt(macrotexture_spectrum(np.hypot(qx, qy), rolloff_wavelength, cutoff, hurst))
-    amplitude = amplitude * np.sinc(qx * dx / (2 * np.pi)) * np.sinc(qy * dy / (2 * np.pi))
-    amplitude[0, 0] = 0.0  # zero mean
+    amplitude = _coefficient_amplitudes(rows, cols, dx, dy, rolloff_wavelength, cutoff, hurst)
     coefficients = amplitude * (rng.standard_normal(amplitude.shape) + 1j * rng.standard_normal(amplitude.shape))
     heights = scipy.fft.irfft2(coefficients, s=(rows, cols), workers=-1)
     heights = _scale_to_mpd(heights, dx, mpd, "random road")
@@ -306,6 +303,18 @@ def random_road(
         cutoff_wavelength=cutoff, hurst=hurst, spectrum="C(q) = 1 (q < q0), (q/q0)^(-2(1+H)) (q0 <= q <= q1)",
     )
     return RoadSurface(heights, dx, dy, parameters)
+
+
+@functools.lru_cache(maxsize=4)  # a new seed on the same grid reuses them
+def _coefficient_amplitudes(rows, cols, dx, dy, rolloff_wavelength, cutoff, hurst):
+    """√C(q) times the element averaging factor, per rfft2 coefficient [-]; zero at q = 0 (zero mean). Read-only."""
+    qx = 2 * np.pi * np.fft.fftfreq(rows, dx)[:, None]
+    qy = 2 * np.pi * np.fft.rfftfreq(cols, dy)[None, :]
+    amplitude = np.sqrt(macrotexture_spectrum(np.hypot(qx, qy), rolloff_wavelength, cutoff, hurst))
+    amplitude = amplitude * np.sinc(qx * dx / (2 * np.pi)) * np.sinc(qy * dy / (2 * np.pi))
+    amplitude[0, 0] = 0.0
+    amplitude.flags.writeable = False
+    return amplitude
 
 
 def _seed(seed):
