@@ -63,10 +63,11 @@ def _colour_range(values, clim):
 
 def show_together(*shown):
     """Show each ``(live_plot, element)``; redraws, which change the model graph, share one freeze (one walk)."""
-    redraw = any(live.redraws_for(element) for live, element in shown)
+    layouts = [_layout(element) for _, element in shown]
+    redraw = any(layout != live._layout for (live, _), layout in zip(shown, layouts))
     with pn.io.hold(freeze=True) if redraw and pn.state.curdoc is not None else contextlib.nullcontext():
-        for live, element in shown:
-            live.show(element)
+        for (live, element), layout in zip(shown, layouts):
+            live.show(element, layout)
 
 
 class LivePlot:
@@ -80,13 +81,9 @@ class LivePlot:
         self._layout = None
         self._plot = None
 
-    def redraws_for(self, element):
-        """True if showing ``element`` draws a new figure (a layout change), False if it updates in place."""
-        return _layout(element) != self._layout
-
-    def show(self, element):
+    def show(self, element, layout=None):
         """Show ``element``: in place if only values, colour ranges, title or marks moved, else drawn afresh."""
-        layout = _layout(element)
+        layout = _layout(element) if layout is None else layout
         if layout == self._layout:
             self._update(element)
             return
