@@ -185,9 +185,10 @@ class FootprintView(TabView):
         # in place: a new step or road changes only arrays, the colour range and the title (see live_plot)
         self.p_map = LivePlot(on_tap=self._tapped)
         self.g_map, self.r_map = LivePlot(), LivePlot()
-        self.param.watch(lambda *events: self._draw(run=True), ["run", "units", "step", "fixed_colours"])
-        self.param.watch(lambda *events: self._draw(footprint=True), ["footprint_result", "units"])
-        self.param.watch(lambda event: self._draw(), "shown")  # a first draw when first shown
+        self.param.watch(lambda *events: self._draw("run"), ["run", "units", "step", "fixed_colours"])
+        self.param.watch(lambda *events: self._draw("footprint"), ["footprint_result", "units"])
+        self._owed = set()  # maps whose inputs changed while hidden (a playing Player keeps stepping)
+        self.param.watch(lambda event: self._draw(*self._owed), "shown")  # and a first draw when first shown
         self._draw()
         # 110 px: Panel's default 80 px clips the loop-policy buttons under the value label
         self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop", height=110,
@@ -201,17 +202,19 @@ class FootprintView(TabView):
             sizing_mode="stretch_width",
         )
 
-    def _draw(self, run=False, footprint=False):
-        """Show the maps of the run and/or the footprint; all of them on the first call while shown."""
-        if not self.shown:  # a session need not draw a tab it never opens; pending changes come when shown
+    def _draw(self, *maps):
+        """Show the maps of the ``"run"`` and/or the ``"footprint"``; all of them on the first call while shown."""
+        if not self.shown:  # a session need not draw a tab it never opens
+            self._owed.update(maps)
             return
+        self._owed.clear()
         if self.p_map.figure is None:
-            run = footprint = True
+            maps = ("run", "footprint")
         shown = []
-        if run and self.run is not None:
+        if "run" in maps and self.run is not None:
             shown += [(self.p_map, self._p_map(self.run, self.units, self.step, self.fixed_colours)),
                       (self.r_map, self._r_map(self.run, self.units, self.step))]
-        if footprint and self.footprint_result is not None:
+        if "footprint" in maps and self.footprint_result is not None:
             shown.append((self.g_map, self._g_map(self.footprint_result, self.units)))
         show_together(*shown)
 

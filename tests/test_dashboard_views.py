@@ -102,6 +102,11 @@ def test_a_hidden_footprint_tab_draws_its_maps_when_first_shown_and_then_follows
     both = contact[:-1] & contact[1:]
     assert np.abs(before).max() > 0
     np.testing.assert_allclose(after[1:][both], before[:-1][both], rtol=1e-6)
+    view.shown = False
+    view.step = 45  # a playing Player steps on while the tab is hidden
+    assert "step 31" in view.p_map.figure.title.text
+    view.shown = True
+    assert "step 45" in view.p_map.figure.title.text and "step 45" in view.r_map.figure.title.text
 
 
 def test_every_spectrum_kind_draws(state):
