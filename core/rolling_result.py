@@ -84,6 +84,18 @@ class RollingResult:
         _checks.grid_size(f"frames {start}-{stop}", stop - start, self.setup.G.size)
         return self._frames_at(np.arange(start, stop))
 
+    def road_under_patch(self, step):
+        """Road texture pressure R of the road element under each patch element at one step [Pa], shape (n, m).
+
+        Row 0 is the leading edge; one step later each road row is one patch row further back.
+        """
+        return self.setup.R_road[self._material_rows(np.array([self._check_step(step)]))[0]]
+
+    def _material_rows(self, steps):
+        """Index of the road (material) row under each patch row at the given (checked) steps, (steps, n)."""
+        n = self.setup.G.shape[0]
+        return steps[:, None] - np.arange(n)[None, :] + n - 1
+
     def _frames_at(self, steps):
         """Frames of the given (checked) steps by direct slicing of the moving fields [Pa]."""
         from .kinematics import material_tread_rows
@@ -91,7 +103,7 @@ class RollingResult:
         s = self.setup
         n = s.G.shape[0]
         tread_rows = material_tread_rows(self.kinematics.steps, n, s.T_band.shape[0], s.start_row)
-        material = steps[:, None] - np.arange(n)[None, :] + n - 1  # (steps, n)
+        material = self._material_rows(steps)
         rows = tread_rows[material]
         return s.G * s.T_band[rows] * self.p_avg[steps, None, None] + s.contact * s.R_road[material] * s.IT_band[rows]
 

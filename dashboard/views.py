@@ -253,9 +253,7 @@ class FootprintView(TabView):
 
     def _r_map(self, run, units, step):
         step = min(step, run.kinematics.steps - 1)
-        n = run.footprint.shape[0]
-        rows = step + n - 1 - np.arange(n)  # road row under each patch row (core.kinematics)
-        R = run.result.setup.R_road[rows] * run.footprint.mask
+        R = run.result.road_under_patch(step) * run.footprint.mask
         return plots.patch_image(du.from_si(units, "pressure", R), run.footprint.dx, run.footprint.dy, units,
                                  f"R (road texture) at step {step}", f"R [{du.label(units, 'pressure')}]",
                                  cmap="magma", height=300)

@@ -94,6 +94,23 @@ def test_equilibrium_at_every_step():
         result.equilibrium_errors([kin.steps])
 
 
+def test_the_road_under_the_patch_moves_back_one_row_per_step_and_makes_the_frame():
+    rng = np.random.default_rng(8)
+    G = parabolic_patch(20, 16)
+    T = np.ones((120, 16))  # slick: P = G·P_avg + contact·R
+    kin = rolling_kinematics(25.0, DX, 0.12, 20, revolutions=1, upper_frequency=1.0)
+    R = 2e4 * rng.random((kin.road_rows_needed, 16))
+    result = roll(RollingInput(G, T, T.copy(), R, 2000.0, DX, DX), kin)
+    first = result.road_under_patch(0)
+    np.testing.assert_array_equal(first[-1], R[0])  # the trailing edge starts on the road's first row
+    np.testing.assert_array_equal(result.road_under_patch(1)[1:], first[:-1])  # leading edge (row 0) -> trailing
+    k = 37
+    np.testing.assert_allclose(result.frame(k) - G * result.p_avg[k], (G > 0) * result.road_under_patch(k),
+                               rtol=1e-12, atol=1e-9)
+    with pytest.raises(TreadexError, match="step"):
+        result.road_under_patch(kin.steps)
+
+
 def test_slick_on_smooth_road_gives_flat_histories():
     G = parabolic_patch(25, 12)
     T = np.ones((200, 12))
