@@ -59,23 +59,16 @@ def test_an_edit_sets_the_setting_and_a_refused_value_is_put_back():
     # Panel's Tabulator calls DataFrame.reset_index(inplace=True), deprecated in pandas 3.1; not ours to fix
     "ignore:The inplace keyword in DataFrame.reset_index is deprecated:pandas.errors.Pandas4Warning"
 )
-def test_switching_the_app_to_us_units_keeps_every_view_working():
-    from bokeh.document import Document
+def test_switching_the_app_to_us_units_keeps_every_view_working(served_app):
     from bokeh.models import Plot
-    from panel.io.state import set_curdoc
 
-    from dashboard.app import create_app
-
-    doc = Document()
-    with set_curdoc(doc):
-        template = create_app()
-        template.server_doc(doc)
-        state = template.state
-        revision = state.revision
-        state.operating.units = "US"  # what the sidebar's SI/US buttons set
-        assert state.last_error == ""
-        assert state.revision > revision
-        labels = [m.xaxis[0].axis_label for m in doc.models if isinstance(m, Plot) and m.xaxis]
-        assert any("[in]" in str(label) for label in labels) and not any("[mm]" in str(label) for label in labels)
-        state.operating.units = "SI"
-        assert state.operating.speed == pytest.approx(80.0)
+    doc, template, _ = served_app
+    state = template.state
+    revision = state.revision
+    state.operating.units = "US"  # what the sidebar's SI/US buttons set
+    assert state.last_error == ""
+    assert state.revision > revision
+    labels = [m.xaxis[0].axis_label for m in doc.models if isinstance(m, Plot) and m.xaxis]
+    assert any("[in]" in str(label) for label in labels) and not any("[mm]" in str(label) for label in labels)
+    state.operating.units = "SI"
+    assert state.operating.speed == pytest.approx(80.0)

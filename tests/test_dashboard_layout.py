@@ -1,38 +1,29 @@
 """Plots keep their sizing across updates (a flip re-lays out the page, and broke it once)."""
 
 import pytest
-from bokeh.document import Document
 from bokeh.models import Plot
-from panel.io.state import set_curdoc
-from panel.layout import Tabs
+
+#: Panel's Tabulator calls DataFrame.reset_index(inplace=True), deprecated in pandas 3.1; not ours to fix
+TABULATOR_RESET_INDEX = "ignore:The inplace keyword in DataFrame.reset_index is deprecated:pandas.errors.Pandas4Warning"
 
 
-@pytest.mark.filterwarnings(
-    # Panel's Tabulator calls DataFrame.reset_index(inplace=True), deprecated in pandas 3.1; not ours to fix
-    "ignore:The inplace keyword in DataFrame.reset_index is deprecated:pandas.errors.Pandas4Warning"
-)
-def test_every_tab_keeps_its_plot_sizing_through_an_update_and_a_units_switch():
-    from dashboard.app import create_app
+@pytest.mark.filterwarnings(TABULATOR_RESET_INDEX)
+def test_every_tab_keeps_its_plot_sizing_through_an_update_and_a_units_switch(served_app):
+    doc, template, tabs = served_app
+    state = template.state
 
-    doc = Document()
-    with set_curdoc(doc):
-        template = create_app()
-        template.server_doc(doc)
-        state = template.state
-        tabs = next(o for o in template.main if isinstance(o, Tabs))
+    def sizing():
+        return sorted((m.title.text.split(" ")[0], m.sizing_mode, m.frame_width, m.frame_height)
+                      for m in doc.models if isinstance(m, Plot) and m.title is not None)
 
-        def sizing():
-            return sorted((m.title.text.split(" ")[0], m.sizing_mode, m.frame_width, m.frame_height)
-                          for m in doc.models if isinstance(m, Plot) and m.title is not None)
-
-        for active in range(4):  # Tread, Footprint, Time histories, Spectra
-            tabs.active = active
-            before = sizing()
-            assert before, f"tab {active} draws no plot"
-            state.road.seed += 1
-            state.operating.speed += 1
-            state.operating.units = "US" if state.operating.units == "SI" else "SI"
-            assert sizing() == before, f"tab {active}"
+    for active in range(4):  # Tread, Footprint, Time histories, Spectra
+        tabs.active = active
+        before = sizing()
+        assert before, f"tab {active} draws no plot"
+        state.road.seed += 1
+        state.operating.speed += 1
+        state.operating.units = "US" if state.operating.units == "SI" else "SI"
+        assert sizing() == before, f"tab {active}"
 
 
 def test_a_collapsed_card_renders_its_content_when_first_opened():
@@ -50,33 +41,22 @@ def test_a_collapsed_card_renders_its_content_when_first_opened():
     assert list(card.objects) == [content]  # opened once, kept
 
 
-@pytest.mark.filterwarnings(
-    "ignore:The inplace keyword in DataFrame.reset_index is deprecated:pandas.errors.Pandas4Warning"
-)
-def test_a_new_road_or_step_on_the_footprint_tab_changes_no_model_graph(monkeypatch):
+@pytest.mark.filterwarnings(TABULATOR_RESET_INDEX)
+def test_a_new_road_or_step_on_the_footprint_tab_changes_no_model_graph(served_app, model_graph_walks):
     """Bokeh walks the page's whole model graph after a graph change (30-60 ms); a new road must not cause one."""
-    from bokeh.document.models import DocumentModelManager
-
-    from dashboard.app import create_app
-
-    doc = Document()
-    with set_curdoc(doc):
-        template = create_app()
-        template.server_doc(doc)
-        state = template.state
-        tabs = next(o for o in template.main if isinstance(o, Tabs))
-        tabs.active = 1  # Footprint
-        # a text pane's first update after rendering re-sets its stylesheets (Panel), one walk each
-        state.road.seed += 1
-        template.views["Footprint"].step = 10
-        walks = []
-        recompute = DocumentModelManager.recompute
-        monkeypatch.setattr(DocumentModelManager, "recompute", lambda self: walks.append(1) or recompute(self))
-        revision = state.revision
-        state.road.seed += 1
-        template.views["Footprint"].step = 30
-        assert state.revision == revision + 1 and walks == []
-        tabs.active = 2  # Time histories: HoloViews redraws, batched under one freeze
-        walks.clear()
-        state.road.seed += 1
-        assert len(walks) == 1
+    doc, template, tabs = served_app
+    state = template.state
+    tabs.active = 1  # Footprint
+    # a text pane's first update after rendering re-sets its stylesheets (Panel), one walk each
+    state.road.seed += 1
+    template.views["Footprint"].step = 10
+    walks = model_graph_walks
+    walks.clear()
+    revision = state.revision
+    state.road.seed += 1
+    template.views["Footprint"].step = 30
+    assert state.revision == revision + 1 and walks == []
+    tabs.active = 2  # Time histories: HoloViews redraws, batched under one freeze
+    walks.clear()
+    state.road.seed += 1
+    assert len(walks) == 1

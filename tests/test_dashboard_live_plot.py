@@ -83,10 +83,9 @@ def test_an_all_nan_image_updates_like_a_fresh_render():
     assert (mapper.low, mapper.high) == (fresh.low, fresh.high)
 
 
-def test_redraws_shown_together_walk_the_page_model_graph_once(monkeypatch):
+def test_redraws_shown_together_walk_the_page_model_graph_once(model_graph_walks):
     import panel as pn
     from bokeh.document import Document
-    from bokeh.document.models import DocumentModelManager
     from panel.io.state import set_curdoc
 
     from dashboard.live_plot import show_together
@@ -97,9 +96,8 @@ def test_redraws_shown_together_walk_the_page_model_graph_once(monkeypatch):
         for live in maps:
             live.show(_map(RNG.random((6, 5)), "first"))
         pn.Row(*(live.pane for live in maps)).server_doc(doc)
-        walks = []
-        recompute = DocumentModelManager.recompute
-        monkeypatch.setattr(DocumentModelManager, "recompute", lambda self: walks.append(1) or recompute(self))
+        walks = model_graph_walks
+        walks.clear()
         show_together(*((live, _map(RNG.random((6, 5)), "US", units="US")) for live in maps))
         assert [live.redraws for live in maps] == [2, 2] and len(walks) == 1
         walks.clear()

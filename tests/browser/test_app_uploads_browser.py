@@ -138,33 +138,27 @@ def test_uploading_a_road_height_file_becomes_the_road(app, tmp_path):
     assert "Traceback" not in app.page.content()
 
 
-def test_a_corrupt_pressure_map_keeps_the_state_and_names_the_file(app, tmp_path):
+#: A corrupt upload per input file: (file name, bytes, sidebar card, widget, message, kind shown after).
+CORRUPT_UPLOADS = {
+    "pressure map": ("smudged.csv", b"1,2,x\n3,,4\nnot a grid\n", "Footprint", "footprint", "not a numeric grid",
+                     "parametric"),
+    "road file": ("garbled.npy", b"not a numpy file", "Road", "road", "not a .npy file", "random"),
+}
+
+
+@pytest.mark.parametrize("case", CORRUPT_UPLOADS)
+def test_a_corrupt_upload_keeps_the_state_and_names_the_file(app, tmp_path, case):
+    name, content, card, widget, message, kind = CORRUPT_UPLOADS[case]
     before = _state(app)
-    bad = tmp_path / "smudged.csv"
-    bad.write_text("1,2,x\n3,,4\nnot a grid\n")
-    _open_card(app, "Footprint")
-    app.page.locator(".w-upload-footprint input[type=file]").set_input_files(str(bad))
-    note = app.page.locator(".notyf__message", has_text="smudged.csv")
+    bad = tmp_path / name
+    bad.write_bytes(content)
+    _open_card(app, card)
+    app.page.locator(f".w-upload-{widget} input[type=file]").set_input_files(str(bad))
+    note = app.page.locator(".notyf__message", has_text=name)
     note.first.wait_for(timeout=30_000)
-    assert "not a numeric grid" in note.first.inner_text()
+    assert message in note.first.inner_text()
     expect(app.status()).to_have_attribute("data-error", note.first.inner_text(), timeout=10_000)
     app.page.wait_for_timeout(1000)  # a late recompute would show here
     assert _state(app) == before
-    expect(app.page.locator(".w-footprint-kind select")).to_have_value("parametric")  # the selection went back
-    assert "Traceback" not in app.page.content()
-
-
-def test_a_corrupt_road_file_keeps_the_state_and_names_the_file(app, tmp_path):
-    before = _state(app)
-    bad = tmp_path / "garbled.npy"
-    bad.write_bytes(b"not a numpy file")
-    _open_card(app, "Road")
-    app.page.locator(".w-upload-road input[type=file]").set_input_files(str(bad))
-    note = app.page.locator(".notyf__message", has_text="garbled.npy")
-    note.first.wait_for(timeout=30_000)
-    assert "not a .npy file" in note.first.inner_text()
-    expect(app.status()).to_have_attribute("data-error", note.first.inner_text(), timeout=10_000)
-    app.page.wait_for_timeout(1000)
-    assert _state(app) == before
-    expect(app.page.locator(".w-road-kind select")).to_have_value("random")
+    expect(app.page.locator(f".w-{widget}-kind select")).to_have_value(kind)  # the selection went back
     assert "Traceback" not in app.page.content()
