@@ -245,12 +245,16 @@ class AppState(param.Parameterized):
         return self.edit({"tread": tread, "analysis.probes": ()})
 
     # ------------------------------------------------------------------ uploads and projects
+    def refuse_large_upload(self, filename, size):
+        """Refuse a file of ``size`` bytes above the upload limit (the page checks before it sends); returns False."""
+        return self.reject(f"upload: {filename} is {size / 2**20:.1f} MB, above the "
+                           f"{MAX_UPLOAD_BYTES / 2**20:.0f} MB limit")
+
     def _acceptable(self, filename, data):
         if data is None or len(data) == 0:
             return self.reject(f"upload: {filename or 'file'} is empty")
         if len(data) > MAX_UPLOAD_BYTES:
-            return self.reject(f"upload: {filename} is {len(data) / 2**20:.1f} MB, above the "
-                               f"{MAX_UPLOAD_BYTES / 2**20:.0f} MB limit")
+            return self.refuse_large_upload(filename, len(data))
         return True
 
     def upload_tread_image(self, filename, data):
@@ -301,7 +305,7 @@ class AppState(param.Parameterized):
     def open_project(self, filename, data):
         """Apply a project file's design; on any error nothing is applied. Returns True on success."""
         if len(data or b"") > MAX_UPLOAD_BYTES:
-            return self.reject(f"project: {filename} is larger than {MAX_UPLOAD_BYTES // 2**20} MB")
+            return self.refuse_large_upload(filename, len(data))
         try:
             design = Design.from_json(data, source=filename)
         except TreadexError as exc:

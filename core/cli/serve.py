@@ -19,7 +19,8 @@ SERVE_OPTIONS = (
 )
 
 
-#: Largest WebSocket message the server takes [bytes]: a 24 MB upload, base64-encoded (the app refuses above 15 MB).
+#: Largest WebSocket message the server takes [bytes]: the app's largest upload (15 MB) travels base64-encoded
+#: (4/3 of its size), just above Bokeh's 20 MB default; the page refuses a larger file before it sends it.
 WEBSOCKET_MAX_BYTES = 32 * 1024 * 1024
 
 
@@ -44,11 +45,12 @@ def serve_command(port, show=True, options=SERVE_OPTIONS):
         raise TreadexError(f"port: must be an integer in 1..65535, got {port!r}")
     import dashboard
 
-    app = Path(dashboard.__file__).resolve().parent / "app.py"
-    command = [sys.executable, "-m", "panel", "serve", str(app), "--address", "127.0.0.1", "--port", str(port),
+    package = Path(dashboard.__file__).resolve().parent
+    command = [sys.executable, "-m", "panel", "serve", str(package / "app.py"), "--address", "127.0.0.1",
+               "--port", str(port),
                "--allow-websocket-origin", f"127.0.0.1:{port}", "--allow-websocket-origin", f"localhost:{port}",
-               # an upload is one WebSocket message, base64-encoded (4/3 of its size): room for a file well above
-               # the app's 15 MB limit, so that such a file reaches the app and is refused with a notification
+               # pages and WebSockets are served only to those Hosts (DNS rebinding): dashboard/served_hosts.py
+               "--auth-module", str(package / "served_hosts.py"),
                "--websocket-max-message-size", str(WEBSOCKET_MAX_BYTES), *options]
     return command + (["--show"] if show else [])
 

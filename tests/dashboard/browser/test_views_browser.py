@@ -103,15 +103,36 @@ FRAME_TITLED = """(title) => {
 }"""
 
 
-def test_an_upload_above_the_limit_is_refused_with_a_notification_and_the_page_stays(app, tmp_path):
-    big = tmp_path / "big.png"
-    big.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(16 * 2**20))  # 16 MB: above the 15 MB limit
+def _refused_in_the_browser(app, name, send):
+    """``send()`` offers a file above the limit; it is refused by name and limit, and the session goes on."""
     before = {key: app.attr(key) for key in ("revision", "peak")}
-    app.page.locator(".w-upload-tread input[type=file]").set_input_files(str(big))
+    send()
     note = app.page.locator(".notyf__message", has_text="15 MB limit")
-    note.first.wait_for(timeout=60_000)
-    assert "big.png" in note.first.inner_text()
+    note.first.wait_for(timeout=10_000)  # the file never travels: seconds, not the time to send 64 MB
+    assert name in note.first.inner_text() and "64.0 MB" in note.first.inner_text()
     assert {key: app.attr(key) for key in ("revision", "peak")} == before
+    assert app.page.get_by_text("Server connection lost").count() == 0
     revision = app.revision()  # the session is still there and computes
     app.set_number("w-operating-speed", 90)
     app.wait_revision_above(revision)
+
+
+def test_an_upload_above_the_limit_is_refused_before_it_travels_and_the_page_stays(app, tmp_path):
+    big = tmp_path / "big.png"
+    # 64 MB: twice the server's WebSocket message limit, so the page's connection would drop had it been sent
+    big.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(64 * 2**20 - 8))
+    _refused_in_the_browser(
+        app, "big.png", lambda: app.page.locator(".w-upload-tread input[type=file]").set_input_files(str(big)))
+    expect(app.page.locator(".w-upload-tread .sized-upload-name")).to_have_text("or drop it here")
+
+
+def test_a_dropped_file_above_the_limit_is_refused_before_it_travels(app):
+    def drop():
+        files = app.page.evaluate_handle("""() => {
+          const transfer = new DataTransfer();
+          transfer.items.add(new File([new ArrayBuffer(64 * 2 ** 20)], "dropped.tif", {type: "image/tiff"}));
+          return transfer;
+        }""")
+        app.page.locator(".w-upload-tread .sized-upload").dispatch_event("drop", {"dataTransfer": files})
+
+    _refused_in_the_browser(app, "dropped.tif", drop)
