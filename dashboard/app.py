@@ -16,12 +16,12 @@ docs/performance.md; the serving options are :data:`core.cli.serve.SERVE_OPTIONS
 """
 
 import asyncio
-import html
 import logging
 
 import panel as pn
 
 from dashboard import plots
+from dashboard.literal import html_text
 from dashboard.sidebar import (AnnotationPanel, FootprintPanel, OperatingPanel, ProjectPanel, RoadPanel, TreadPanel,
                                collapsed_card)
 from dashboard.state import AppState
@@ -50,7 +50,7 @@ def notifier(kind):
 
     # bound now: a served session's module globals are cleared when the session ends (Bokeh), and a
     # message may still come from a worker thread then
-    panel_state, escape = pn.state, html.escape
+    panel_state, escape = pn.state, html_text
 
     def notify(message):
         notifications = panel_state.notifications

@@ -10,7 +10,6 @@ names, tire sizes, notes) is HTML-escaped.
 """
 
 import dataclasses
-import html
 import tempfile
 from pathlib import Path
 
@@ -24,6 +23,7 @@ from core.units import MILLIMETRE, SQUARE_INCH, INCH
 
 from . import plots
 from . import units as du
+from .literal import html_text
 from .offline import inline_cdn_links
 
 #: SI unit of a design field → the display quantity of :mod:`dashboard.units` it is shown in.
@@ -106,7 +106,7 @@ def design_parameters(design):
 
 
 def _table(rows):
-    body = "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(str(v))}</td><td>{html.escape(str(u))}</td></tr>"
+    body = "".join(f"<tr><th>{html_text(str(k))}</th><td>{html_text(str(v))}</td><td>{html_text(str(u))}</td></tr>"
                    for k, v, u in rows)
     return f"<table class='params'>{body}</table>"
 
@@ -146,7 +146,7 @@ def validation_notes(simulation):
         f"{du.label(units, 'small_length')}.",
     ]
     items += [f"Warning: {n}" for n in simulation.notes]
-    return "<ul>" + "".join(f"<li>{html.escape(i)}</li>" for i in items) + "</ul>"
+    return "<ul>" + "".join(f"<li>{html_text(i)}</li>" for i in items) + "</ul>"
 
 
 def build_report(simulation, title="treadex report"):
@@ -166,13 +166,13 @@ def build_report(simulation, title="treadex report"):
     step = run.kinematics.steps // 2
     pressure, force = du.label(units, "pressure"), du.label(units, "force")
     parts = [pn.pane.HTML(
-        f"<h1>{html.escape(title)}</h1><p>Tread <b>{html.escape(tread.name or 'tread')}</b> from "
-        f"{html.escape(tread.source or '—')}; units {html.escape(units)}; design key "
-        f"<code>{html.escape(design.key)}</code>.</p>")]
+        f"<h1>{html_text(title)}</h1><p>Tread <b>{html_text(tread.name or 'tread')}</b> from "
+        f"{html_text(tread.source or '—')}; units {html_text(units)}; design key "
+        f"<code>{html_text(design.key)}</code>.</p>")]
     parts.append(pn.pane.HTML("<h2>Design</h2><p>The settings that determine the run, in the design's units "
                               "(the FE mechanics and calculator settings of the design do not enter it).</p>"))
     for section, rows in design_parameters(design).items():
-        parts.append(pn.pane.HTML(f"<h3>{html.escape(section)}</h3>" + _table(rows)))
+        parts.append(pn.pane.HTML(f"<h3>{html_text(section)}</h3>" + _table(rows)))
     parts.append(pn.pane.HTML("<h2>Validation notes</h2>" + validation_notes(simulation)))
     maps = []
     image = simulation.tread
@@ -206,7 +206,7 @@ def build_report(simulation, title="treadex report"):
              "tread natural frequency (quasi-static limit)": [run.tread_natural_frequency],
              "Nyquist": [run.kinematics.nyquist]}
     pitch, dominant = spectral_lines(simulation)
-    parts.append(pn.pane.HTML(f"<h2>Spectra</h2><p>{html.escape(pitch)}<br>{html.escape(dominant)}</p>"))
+    parts.append(pn.pane.HTML(f"<h2>Spectra</h2><p>{html_text(pitch)}<br>{html_text(dominant)}</p>"))
     # a constant force (a slick on a smooth road) has an all-zero spectrum: no log axis for it
     flat = not np.any(s.values[1:] > 0)
     parts.append(pn.pane.HoloViews(plots.spectrum_plot(s.frequency, s.values, f"amplitude [{force}]",

@@ -5,7 +5,6 @@ collapsed card. Sliders are throttled: the core runs when the slider is released
 (or on Enter in its box). Widgets follow the SI/US switch (:mod:`dashboard.forms`).
 """
 
-import html
 import io
 
 import panel as pn
@@ -13,7 +12,9 @@ import param
 from panel.viewable import Viewer
 
 from .forms import SettingsForm
+from .literal import markdown_text
 from .state import MAX_UPLOAD_BYTES
+from .upload import SizedFileInput
 from .views.regions import RegionTable
 
 
@@ -45,15 +46,10 @@ def settings_panel(settings, notify=None):
     return pn.Column(*parts, sizing_mode="stretch_width")
 
 
-def _upload(label, accept, callback, css):
-    widget = pn.widgets.FileInput(accept=accept, label=label, sizing_mode="stretch_width", css_classes=[css])
-
-    def received(event):
-        if widget.value is not None:
-            callback(widget.filename or "upload", widget.value)
-
-    widget.param.watch(received, "value")
-    return widget
+def _upload(label, accept, received, too_large, css):
+    """A file upload that refuses, in the browser, a file above the app's limit (:class:`SizedFileInput`)."""
+    return SizedFileInput(received, too_large, label=label, accept=accept, max_bytes=MAX_UPLOAD_BYTES,
+                          sizing_mode="stretch_width", margin=(5, 10), css_classes=[css])
 
 
 class TreadPanel(Viewer):
@@ -63,7 +59,7 @@ class TreadPanel(Viewer):
         super().__init__(**params)
         self.state = state
         self.upload = _upload("Tread image", ".png,.jpg,.jpeg,.tif,.tiff,.bmp,.npz", state.upload_tread_image,
-                              "w-upload-tread")
+                              state.refuse_large_upload, "w-upload-tread")
         self._layout = pn.Column(
             pn.pane.Markdown(f"Upload a tread image (PNG, JPEG, TIFF, BMP; at most "
                              f"{MAX_UPLOAD_BYTES // 2**20} MB) or a saved pattern (.npz), or pick a library "
@@ -120,14 +116,15 @@ class AnnotationPanel(Viewer):
         return self._layout
 
 
-def _file_line(state, what, file_of):
+def _file_line(state, what, file_of, css):
     """A line naming the input file of the design in force (or that there is none)."""
 
     def line(design):
         file = file_of(design)
-        return f"{what}: `{html.escape(file.filename)}`" if file is not None else f"{what}: none uploaded"
+        return f"{what}: <code>{markdown_text(file.filename)}</code>" if file is not None else f"{what}: none uploaded"
 
-    return pn.pane.Markdown(pn.bind(line, state.param.design), sizing_mode="stretch_width", margin=(0, 10))
+    return pn.pane.Markdown(pn.bind(line, state.param.design), sizing_mode="stretch_width", margin=(0, 10),
+                            css_classes=[css])
 
 
 class FootprintPanel(Viewer):
@@ -136,9 +133,9 @@ class FootprintPanel(Viewer):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.upload = _upload("Measured pressure map", ".csv,.png,.tif,.tiff,.jpg,.jpeg,.bmp",
-                              state.upload_footprint_map, "w-upload-footprint")
-        self._layout = pn.Column(settings_panel(state.footprint, state.reject), self.upload,
-                                 _file_line(state, "Measured map", lambda design: design.footprint.map),
+                              state.upload_footprint_map, state.refuse_large_upload, "w-upload-footprint")
+        map_line = _file_line(state, "Measured map", lambda design: design.footprint.map, "w-footprint-file")
+        self._layout = pn.Column(settings_panel(state.footprint, state.reject), self.upload, map_line,
                                  sizing_mode="stretch_width")
 
     def __panel__(self):
@@ -150,9 +147,10 @@ class RoadPanel(Viewer):
 
     def __init__(self, state, **params):
         super().__init__(**params)
-        self.upload = _upload("Road height file", ".csv,.npy,.crg", state.upload_road_file, "w-upload-road")
+        self.upload = _upload("Road height file", ".csv,.npy,.crg", state.upload_road_file, state.refuse_large_upload,
+                              "w-upload-road")
         self._layout = pn.Column(settings_panel(state.road, state.reject), self.upload,
-                                 _file_line(state, "Road file", lambda design: design.road.file),
+                                 _file_line(state, "Road file", lambda design: design.road.file, "w-road-file"),
                                  sizing_mode="stretch_width")
 
     def __panel__(self):
@@ -182,7 +180,7 @@ class ProjectPanel(Viewer):
         self.save = pn.widgets.FileDownload(callback=self._project_bytes, filename="design.treadex.json",
                                             label="Save project", color="success", sizing_mode="stretch_width",
                                             css_classes=["w-project-save"])
-        self.load = _upload("Load project", ".json", self._load, "w-project-load")
+        self.load = _upload("Load project", ".json", self._load, state.refuse_large_upload, "w-project-load")
         self.report = pn.widgets.FileDownload(callback=self._report_bytes, filename="treadex-report.html",
                                               label="Download report", color="primary",
                                               sizing_mode="stretch_width", css_classes=["w-report-download"])
@@ -192,7 +190,7 @@ class ProjectPanel(Viewer):
         return io.BytesIO(self.state.project_json().encode("utf-8"))
 
     def _load(self, filename, data):
-        self.state.open_project(filename, data)
+        return self.state.open_project(filename, data)
 
     def _report_bytes(self):
         from .report import report_html

@@ -1,6 +1,5 @@
 """The Tread dynamics tab: the paper's Eq. 1-3 calculator and the quarter-wave rod natural frequencies."""
 
-import html
 
 import panel as pn
 
@@ -8,6 +7,7 @@ from core.mechanics.dynamics import discretise, wave_speed_from_density
 
 from .. import units as du
 from ..forms import SettingsForm
+from ..literal import markdown_text
 from .base import TabView
 
 
@@ -35,7 +35,7 @@ class DynamicsView(TabView):
             speed = wave_speed_from_density(c.modulus, c.density)
             result = discretise(speed, c.upper_frequency, c.steps, c.tread_height, c.modes)
         except (ValueError, ArithmeticError) as exc:  # TreadexError is a ValueError
-            return f"**Cannot compute:** {html.escape(str(exc).splitlines()[0])}"
+            return f"**Cannot compute:** {markdown_text(str(exc).splitlines()[0])}"
         mm = du.label(units, "small_length")
         ws = du.label(units, "wave_speed")
         rows = [

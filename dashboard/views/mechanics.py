@@ -10,7 +10,6 @@ while it runs (docs/performance.md).
 """
 
 import asyncio
-import html
 import logging
 import multiprocessing
 import threading
@@ -23,6 +22,7 @@ from core.simulation import solve_mechanics
 
 from .. import plots
 from ..forms import SettingsForm
+from ..literal import markdown_text
 from .base import TabView
 
 #: The app's logger (dashboard/app.py sets its level when a served session starts).
@@ -89,7 +89,7 @@ class MechanicsView(TabView):
             return
         units = self.units
         rib, single, frf = result.rib, result.single, result.frf
-        notes = "; ".join(html.escape(n) for n in result.notes) or "none"
+        notes = "; ".join(markdown_text(n) for n in result.notes) or "none"
         # one plot per row: side by side, their titles would be cut at the narrow widths of a laptop
         self._plots.objects = [
             pn.pane.HoloViews(plots.mesh_plot(rib.field, units, f"Rib cell (r = {result.section.rib_ratio:g}): "

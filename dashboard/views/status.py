@@ -5,13 +5,12 @@ Browser tests and ``tests/benchmarks/bench_dashboard.py`` read the attributes:
 no such line), ``data-t-mean``, ``data-regions``, ``data-units`` and ``data-error``.
 """
 
-import html
-
 from .. import units as du
+from ..literal import html_text
 
 
 def _attributes(**values):
-    return " ".join(f'data-{name.replace("_", "-")}="{html.escape(str(value))}"' for name, value in values.items())
+    return " ".join(f'data-{name.replace("_", "-")}="{html_text(str(value))}"' for name, value in values.items())
 
 
 def status_html(state):
@@ -45,4 +44,4 @@ def status_html(state):
     attributes = _attributes(revision=state.revision, peak=data_peak, pitch_hz=data_pitch,
                              t_mean=f"{tread.pattern.t_mean:.8g}", regions=regions, units=units,
                              error=state.last_error)
-    return f'<span class="treadex-status" {attributes}>{html.escape(" · ".join(parts))}</span>'
+    return f'<span class="treadex-status" {attributes}>{html_text(" · ".join(parts))}</span>'

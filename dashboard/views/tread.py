@@ -1,6 +1,5 @@
 """The Tread tab: the tread image with its groove regions (tap to pick one), T and IT, land/sea and pitches."""
 
-import html
 
 import holoviews as hv
 import numpy as np
@@ -8,6 +7,7 @@ import panel as pn
 
 from .. import plots
 from .. import units as du
+from ..literal import markdown_text
 from .base import TabView
 
 
@@ -88,21 +88,22 @@ class TreadView(TabView):
     def _summary(self, tread_result, design, units):
         pattern = tread_result.pattern
         tread = design.tread
+        file = tread.image or tread.saved
         source = ("a library pattern: its own size, band and pitches unless changed in the sidebar"
-                  if tread.pattern is not None else f"from file `{html.escape((tread.image or tread.saved).filename)}`")
+                  if tread.pattern is not None else f"from file <code>{markdown_text(file.filename)}</code>")
         mm = du.label(units, "small_length")
         length = du.from_si(units, "small_length", pattern.circumferential_length)
         lengths = du.from_si(units, "small_length", np.asarray(pattern.pitch_lengths or [pattern.circumferential_length]))
-        sequence = html.escape(pattern.pitch_sequence[:80] + ("…" if len(pattern.pitch_sequence) > 80 else ""))
+        sequence = markdown_text(pattern.pitch_sequence[:80] + ("…" if len(pattern.pitch_sequence) > 80 else ""))
         return (
-            f"**{html.escape(pattern.name or 'tread')}**, {source}. Land/sea ratio "
+            f"**{markdown_text(pattern.name or 'tread')}**, {source}. Land/sea ratio "
             f"**{pattern.contact_ratio:.3f} : {1 - pattern.contact_ratio:.3f}**, mean T {pattern.t_mean:.4f}, "
             f"grid {pattern.shape[0]} × {pattern.shape[1]} elements of "
             f"{du.from_si(units, 'small_length', pattern.dx):.4g} × {du.from_si(units, 'small_length', pattern.dy):.4g} {mm}; "
             f"row 0 enters the patch first (top). T is the tread pattern matrix (Eq. 4-7), IT its contact "
             f"(integer) pattern.\n\n"
             f"Band {length:.5g} {mm} around, **{pattern.pitch_count} pitches** "
-            f"(length {lengths.min():.4g}–{lengths.max():.4g} {mm}); sequence `{sequence or '—'}`"
+            f"(length {lengths.min():.4g}–{lengths.max():.4g} {mm}); sequence <code>{sequence or '—'}</code>"
         )
 
     def __panel__(self):

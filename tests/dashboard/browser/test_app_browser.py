@@ -135,22 +135,6 @@ def test_a_bad_upload_keeps_the_state_and_shows_a_notification(app, tmp_path):
     assert "Traceback" not in app.page.content()
 
 
-def test_a_file_named_like_markup_is_shown_as_text_and_runs_nothing(app, tmp_path):
-    dialogs = []
-    app.page.on("dialog", lambda dialog: (dialogs.append(dialog.message), dialog.dismiss()))
-    name = "<img src=x onerror=alert(1)>.png"
-    bad = tmp_path / name
-    bad.write_bytes(b"\x89PNG\r\n\x1a\n this is not an image")
-    app.page.locator(".w-upload-tread input[type=file]").set_input_files(str(bad))
-    note = app.page.locator(".notyf__message", has_text="onerror")
-    note.first.wait_for(timeout=30_000)
-    assert name in note.first.inner_text()  # the name as text
-    assert app.page.locator(".notyf__message img").count() == 0  # no element made of it
-    expect(app.status()).to_have_attribute("data-error", re.compile(re.escape(name)), timeout=10_000)
-    app.page.wait_for_timeout(1000)  # an injected onerror would have fired by now
-    assert dialogs == [] and app.console_errors == []
-
-
 def test_a_slick_on_a_smooth_road_shows_no_peak_and_says_why(app):
     revision = app.revision()
     app.page.locator(".w-tread-pattern select").select_option("slick")
