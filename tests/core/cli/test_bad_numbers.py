@@ -43,16 +43,27 @@ BASES = {
     "tread-static": [],
     "wave-speed": [],
     "pressures": [str(data_path("paper_table1.csv")), "--load", "100", "--area", "0.01"],
+    "pitch analyse": ["SMLLMS"],
+    "pitch optimise": ["--counts", "S=3,M=4,L=3"],  # few enough to search exhaustively: no cluster starts
 }
 #: ``report`` shares its design options with ``design`` and ``roll`` (and writes a 3 MB page when it runs).
 SHARED = {"report": "roll"}
 
 
+def _commands(parser, prefix=""):
+    """(command words, parser) of every command, nested ones (``pitch analyse``) included."""
+    subparsers = next((a for a in parser._actions if isinstance(a, argparse._SubParsersAction)), None)
+    if subparsers is None:
+        yield prefix.strip(), parser
+        return
+    for name, child in subparsers.choices.items():
+        yield from _commands(child, f"{prefix} {name}")
+
+
 def numeric_options():
     """(command, option) for every option of every command that takes one number."""
-    subparsers = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
     found = []
-    for command, parser in subparsers.choices.items():
+    for command, parser in _commands(build_parser()):
         if command == "serve" or command in SHARED:
             continue
         for action in parser._actions:
@@ -84,12 +95,13 @@ def run(argv):
 
 def check(command, option, value, folder):
     base = [str(_tread_image(folder)) if word == "{image}" else word for word in BASES[command]]
-    status, lines = run([command, *base, option, value])
+    status, lines = run([*command.split(), *base, option, value])
     assert status in (0, 2), (status, lines)
     errors = [line for line in lines if ": warning: " not in line]
     if status == 2:
         assert len(errors) == 1, lines
-        assert errors[0].startswith((f"treadex {command}: error: ", "treadex: error: ")), lines
+        assert errors[0].startswith((f"treadex {command}: error: ", f"treadex {command.split()[0]}: error: ",
+                                     "treadex: error: ")), lines
     else:
         assert errors == [], lines
     assert not any("Traceback" in line for line in lines)

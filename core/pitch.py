@@ -1,0 +1,111 @@
+"""A design's pitch sequence: its rules, a new sequence applied, and the excitation before and after.
+
+The analysis and the search are in :mod:`core.tread.pitch_design` and
+:mod:`core.tread.pitch_search`; this module ties them to a
+:class:`~core.design.Design`: the sequence it lays out, the ratios of its
+letters, the same design with another sequence, and the rolled excitation of
+both.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .design import Design
+from .errors import TreadexError
+from .simulation import simulate
+from .tread.pitch import PITCH_RATIOS
+from .tread.pitch_constraints import PitchRules
+from .tread.pitch_design import analyse
+
+
+def design_sequence(design):
+    """The pitch sequence a design lays out (letters), resolved as the simulation lays it out."""
+    if not isinstance(design, Design):
+        raise TreadexError(f"design: expected a Design, got {type(design).__name__}")
+    tread = design.tread.resolved()
+    sequence = (tread.pitch_sequence or "").strip()
+    if not sequence:
+        raise TreadexError(f"tread {design.tread.name or ''!s}: lays out no pitch sequence (its image is repeated); "
+                           "give tread.pitch_sequence first")
+    return sequence
+
+
+def rules_of(design, max_run=None, min_run=1, forbid=()):
+    """:class:`PitchRules` with the counts of the design's own sequence and the ratios it lays its letters out at."""
+    sequence = design_sequence(design)
+    counts = {letter: sequence.count(letter) for letter in sorted(set(sequence))}
+    return PitchRules(counts=counts, ratios={s: PITCH_RATIOS[s] for s in counts if s in PITCH_RATIOS},
+                      max_run=max_run, min_run=min_run, forbid=forbid)
+
+
+def apply_sequence(design, sequence):
+    """The design with ``sequence`` as its tread's pitch sequence (checked as any design change).
+
+    The new sequence must keep the letter counts of the old one: the band's
+    circumference, and so the rolling kinematics, stay the same.
+    """
+    old = design_sequence(design)
+    new = str(sequence).strip().upper()
+    if sorted(new) != sorted(old):
+        counts = {letter: new.count(letter) for letter in sorted(set(new) | set(old))}
+        wanted = {letter: old.count(letter) for letter in sorted(set(new) | set(old))}
+        raise TreadexError(f"pitch_sequence: counts {counts} differ from the design's {wanted}")
+    return design.replace("tread.pitch_sequence", new)
+
+
+@dataclass(frozen=True)
+class PitchComparison:
+    """The excitation of a design before and after a new pitch sequence."""
+
+    before: object  #: Simulation
+    after: object  #: Simulation
+    analysis_before: object  #: PitchAnalysis
+    analysis_after: object
+
+    def summary(self, zone="leading"):
+        """Figures of both: the order-spectrum tonal peak, and the rolled zone force's strongest line over the same
+        orders (its order, frequency [Hz] and amplitude [N]) and pitch tone."""
+        out = {}
+        for name, simulation, analysis in (("before", self.before, self.analysis_before),
+                                           ("after", self.after, self.analysis_after)):
+            order, frequency, amplitude = rolled_peak(simulation, analysis.orders, zone)
+            tone = simulation.run.pitch_tone(zone)
+            out[name] = {"sequence": analysis.sequence, "tonal_peak": analysis.tonal_peak,
+                         "tonal_peak_order": analysis.tonal_peak_order, "rolled_peak_order": order,
+                         "rolled_peak_hz": frequency, "rolled_peak_n": amplitude,
+                         "pitch_tone_hz": tone.frequency, "pitch_tone_n": tone.amplitude}
+        return out
+
+    @property
+    def notes(self):
+        """The runs' notes to the engineer (each once)."""
+        return list(dict.fromkeys([*self.before.notes, *self.after.notes]))
+
+
+def rolled_peak(simulation, orders, zone="leading"):
+    """The strongest spectral line of a zone force between two orders: ``(order, frequency [Hz], amplitude [N])``.
+
+    The order of a line is its frequency over the rotation frequency; a run of one
+    revolution has one line per order.
+    """
+    run = simulation.run
+    spectrum = run.spectrum(zone, window="boxcar")
+    line_orders = spectrum.frequency / run.kinematics.rotation_frequency
+    inside = (line_orders >= orders[0] - 1e-9) & (line_orders <= orders[1] + 1e-9)
+    if not inside.any():
+        return None, None, None
+    index = np.flatnonzero(inside)[int(np.argmax(spectrum.values[inside]))]
+    return float(line_orders[index]), float(spectrum.frequency[index]), float(spectrum.values[index])
+
+
+def compare_sequences(design, sequence, orders=None):
+    """Roll ``design`` and the design with ``sequence``; the excitation of both (:class:`PitchComparison`).
+
+    The runs' notes are issued as warnings, as :func:`~core.simulation.simulate` issues them.
+    """
+    after_design = apply_sequence(design, sequence)
+    ratios = rules_of(design).ratios
+    return PitchComparison(before=simulate(design), after=simulate(after_design),
+                           analysis_before=analyse(design_sequence(design), ratios, orders),
+                           analysis_after=analyse(after_design.tread.pitch_sequence, ratios, orders))
