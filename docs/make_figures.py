@@ -1,4 +1,5 @@
-"""Render the manual's figures: the leading-edge spectrum of the app's opening design.
+"""Render the manual's figures: the leading-edge spectrum of the app's opening design, and a pitch sequence
+before and after optimisation (docs/pitch.md).
 
     .venv/bin/python docs/make_figures.py
 
@@ -27,6 +28,7 @@ CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-
 #: Top of the plotted band [Hz].
 TOP = 5000.0
 FIGURE = ROOT / "docs" / "spectrum.png"
+PITCH_FIGURE = ROOT / "docs" / "pitch.png"
 
 
 def spectrum_simulation(design=None):
@@ -62,7 +64,53 @@ def spectrum_figure(simulation):
     return plot
 
 
-def screenshot(plot, path):
+def pitch_design():
+    """The variable-pitch library tread (66 pitches) on a smooth road: only the tread excites."""
+    from core.design import TreadDesign
+
+    return Design().replace({"tread": TreadDesign(pattern="variable-pitch"), "road.kind": "smooth"})
+
+
+def pitch_comparison(design, seed=1, iterations=1500):
+    """The design's sequence and the one ``optimise`` finds under a max run of 4, both rolled."""
+    from core.pitch import compare_sequences, rules_of
+    from core.tread.pitch_search import optimise
+
+    result = optimise(rules_of(design, max_run=4), seed=seed, restarts=2, iterations=iterations)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the runs' notes are the same as the spectrum figure's
+        return compare_sequences(design, result.sequence), result
+
+
+def pitch_figure(comparison):
+    """Two rows: the order coefficients c_h of both sequences, and the rolled leading-zone force by order."""
+    from bokeh.layouts import column
+    from bokeh.plotting import figure
+
+    n = comparison.analysis_before.n_pitches
+    lo, hi = comparison.analysis_before.orders
+    orders = np.arange(lo, hi + 1)
+    top = figure(width=900, height=300, x_range=(lo, hi), toolbar_location=None, y_axis_label="c_h [-]",
+                 title=f"Order coefficients of the {n}-pitch sequence: tonal peak "
+                       f"{comparison.analysis_before.tonal_peak:.3f} before, {comparison.analysis_after.tonal_peak:.3f}"
+                       " after (max run 4)")
+    bottom = figure(width=900, height=300, x_range=top.x_range, toolbar_location=None, x_axis_label="order [1/rev]",
+                    y_axis_label="amplitude [N]", title="Rolled leading-zone force of the tread on a smooth road, "
+                                                       "one revolution (one line per order)")
+    for label, colour, analysis, simulation in (("before", "grey", comparison.analysis_before, comparison.before),
+                                                ("after", "darkorange", comparison.analysis_after, comparison.after)):
+        top.line(orders, analysis.amplitudes, color=colour, line_width=1.5, legend_label=label)
+        run = simulation.run
+        spectrum = run.spectrum("leading", window="boxcar")
+        line_orders = spectrum.frequency / run.kinematics.rotation_frequency
+        keep = (line_orders >= lo) & (line_orders <= hi)
+        bottom.line(line_orders[keep], spectrum.values[keep], color=colour, line_width=1.5, legend_label=label)
+    for plot in (top, bottom):
+        plot.legend.location = "top_right"
+    return column(top, bottom)
+
+
+def screenshot(plot, path, size=(940, 460)):
     """Save ``plot`` as a PNG with Debian's chromium."""
     from bokeh.io import save
     from bokeh.resources import INLINE
@@ -73,7 +121,7 @@ def screenshot(plot, path):
         save(plot, html, resources=INLINE, title="figure")
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path="/usr/bin/chromium", headless=True, args=CHROMIUM_ARGS)
-            page = browser.new_page(viewport={"width": 940, "height": 460})
+            page = browser.new_page(viewport={"width": size[0], "height": size[1]})
             page.goto(html.as_uri())
             page.wait_for_selector("canvas", state="attached")
             page.wait_for_timeout(500)
@@ -87,3 +135,8 @@ if __name__ == "__main__":
     peak = simulation.dominant_peak()
     print(f"{FIGURE}: dominant leading-edge line {peak.frequency:.6g} Hz ({peak.amplitude:.4g} N); notes: "
           + ("; ".join(simulation.notes) or "none"))
+    comparison, result = pitch_comparison(pitch_design())
+    screenshot(pitch_figure(comparison), PITCH_FIGURE, size=(940, 640))
+    summary = comparison.summary()
+    print(f"{PITCH_FIGURE}: {result.sequence}: tonal peak {summary['before']['tonal_peak']:.4f} -> "
+          f"{summary['after']['tonal_peak']:.4f} ({result.evaluations:,} evaluations, {result.wall_s:.1f} s)")
