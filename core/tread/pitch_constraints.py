@@ -229,11 +229,13 @@ def _cp_model(rules):
     return model, x
 
 
-def feasible_start(rules, seed=0, time_limit=10.0):
-    """One sequence (size codes) that keeps ``rules``, found by OR-Tools CP-SAT with a random objective of ``seed``.
+def feasible_start(rules, seed=0, time_limit=30.0):
+    """One sequence (size codes) that keeps ``rules``, found by OR-Tools CP-SAT from a random hint of ``seed``.
 
-    The random objective spreads the starts of different seeds over the feasible
-    set; one search worker keeps it deterministic for a seed.
+    The hint (a random arrangement of the counts) spreads the starts of different
+    seeds over the feasible set; CP-SAT stops at its first solution, and one search
+    worker makes that solution the same for a seed on any machine (``time_limit``
+    only guards against a search that would not end).
 
     Raises
     ------
@@ -247,13 +249,15 @@ def feasible_start(rules, seed=0, time_limit=10.0):
 
     model, x = _cp_model(rules)
     rng = np.random.default_rng([int(seed), 7])
-    weights = rng.integers(0, 1000, size=(rules.n_pitches, len(rules.sizes)))
-    model.maximize(sum(int(weights[j, s]) * x[j][s] for j in range(rules.n_pitches) for s in range(len(rules.sizes))))
+    hint = rng.permutation(np.repeat(np.arange(len(rules.sizes)), rules.count_vector))
+    for j, size in enumerate(hint):
+        for s in range(len(rules.sizes)):
+            model.add_hint(x[j][s], int(size == s))
     solver = cp_model.CpSolver()
     solver.parameters.num_search_workers = 1
     solver.parameters.random_seed = int(seed) % 2**31
     solver.parameters.max_time_in_seconds = float(time_limit)
-    solver.parameters.stop_after_first_solution = False
+    solver.parameters.stop_after_first_solution = True
     status = solver.solve(model)
     if status == cp_model.INFEASIBLE:
         raise TreadexError(f"pitch rules cannot be met ({rules.describe()}): CP-SAT proved that no sequence keeps them")
