@@ -50,7 +50,7 @@ def configure():
     hv.extension("bokeh", logo=False)
     bokeh.core.validation.silence(FIXED_SIZING_MODE, True)
     hv.opts.defaults(*(getattr(hv.opts, kind)(fontsize={"title": TITLE_SIZE})
-                       for kind in ("Overlay", "Image", "Curve", "Bars", "Points", "Scatter")))
+                       for kind in ("Overlay", "Image", "Curve", "Bars", "Points", "Scatter", "Spikes", "Rectangles")))
 
 
 def _mm(units):

@@ -14,11 +14,12 @@ from .dynamics import DynamicsView
 from .footprint import FootprintView
 from .histories import HistoryView
 from .mechanics import MechanicsView
+from .pitch import PitchView
 from .regions import RegionTable
 from .report import ReportView
 from .spectra import SpectraView
 from .status import status_html
 from .tread import TreadView
 
-__all__ = ["DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "RegionTable", "ReportView",
+__all__ = ["DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "PitchView", "RegionTable", "ReportView",
            "SpectraView", "TabView", "TreadView", "status_html"]
