@@ -131,6 +131,8 @@ def tabu_search(rules, objective, seed=0, restart=0, iterations=2000, time_limit
     for iteration in range(1, int(iterations) + 1):
         if time_limit is not None and time.perf_counter() - started > time_limit:
             break
+        if progress is not None and iteration % 50 == 0 and progress(iteration, best_value):
+            break  # checked first: an iteration with no allowed move still reports
         candidates = _moves(rng, current, SAMPLE)
         candidates = candidates[satisfied(candidates, rules)]
         if len(candidates) == 0:
@@ -160,8 +162,6 @@ def tabu_search(rules, objective, seed=0, restart=0, iterations=2000, time_limit
                     current = kicked[int(rng.integers(0, len(kicked)))]
             current_value = float(objective(current)[0])
             evaluations += 1
-        if progress is not None and iteration % 50 == 0 and progress(iteration, best_value):
-            break
     return best, best_value, evaluations, tuple(history)
 
 

@@ -252,3 +252,11 @@ def test_restarts_on_a_running_scheduler_give_what_one_process_gives(scheduler):
     here = optimise(rules, exact=False, restarts=2, iterations=40, workers=1, seed=11)
     remote = optimise(rules, exact=False, restarts=2, iterations=40, scheduler=scheduler, seed=11)
     assert remote.sequence == here.sequence and remote.objective == here.objective
+
+
+def test_a_progress_callback_stops_the_search_at_its_first_report():
+    rules = PitchRules({"S": 8, "M": 16, "L": 8}, max_run=4, forbid=("SL",))
+    calls = []
+    best, value, evaluations, _ = tabu_search(rules, Objective(rules, tonal_orders(32)), iterations=10**6,
+                                              progress=lambda iteration, best: calls.append(iteration) or True)
+    assert calls == [50] and evaluations <= 49 * 400 + 1 and keeps(best, rules)
