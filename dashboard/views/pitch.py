@@ -19,7 +19,7 @@ from core import spectra
 from core.errors import TreadexError
 from core.pitch import design_sequence, rules_of
 from core.tread.pitch_constraints import ENUMERATION_LIMIT, sequence_count
-from core.tread.pitch_design import analyse
+from core.tread.pitch_design import analyse, tonal_orders
 from core.tread.pitch_search import Objective, exhaustive_search, tabu_search
 
 from .. import units as du
@@ -208,8 +208,7 @@ class PitchView(TabView):
             return False
         try:
             rules = self.form.checked(self.design)
-            objective = Objective(rules, (int(np.ceil(rules.n_pitches / 2)), 4 * rules.n_pitches),
-                                  float(self.form.modulation_weight))
+            objective = Objective(rules, tonal_orders(rules.n_pitches), float(self.form.modulation_weight))
         except TreadexError as exc:
             return self.state.reject(f"pitch: {exc}")
         restarts, iterations, seed = self.form.restarts, self.form.iterations, self.form.seed
