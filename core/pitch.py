@@ -14,7 +14,6 @@ import numpy as np
 from .design import Design
 from .errors import TreadexError
 from .simulation import simulate
-from .tread.pitch import PITCH_RATIOS
 from .tread.pitch_constraints import PitchRules
 from .tread.pitch_design import analyse
 
@@ -35,8 +34,7 @@ def rules_of(design, max_run=None, min_run=1, forbid=()):
     """:class:`PitchRules` with the counts of the design's own sequence and the ratios it lays its letters out at."""
     sequence = design_sequence(design)
     counts = {letter: sequence.count(letter) for letter in sorted(set(sequence))}
-    return PitchRules(counts=counts, ratios={s: PITCH_RATIOS[s] for s in counts if s in PITCH_RATIOS},
-                      max_run=max_run, min_run=min_run, forbid=forbid)
+    return PitchRules(counts=counts, max_run=max_run, min_run=min_run, forbid=forbid)  # its default: PITCH_RATIOS
 
 
 def apply_sequence(design, sequence):

@@ -215,23 +215,6 @@ def run_lengths(codes):
     return codes[change], ends - change
 
 
-def max_run(codes):
-    """Longest cyclic run of equal pitches of every sequence (rows) [pitches]."""
-    codes = np.atleast_2d(np.asarray(codes))
-    n = codes.shape[1]
-    same = codes == np.roll(codes, 1, axis=1)
-    longest = np.empty(codes.shape[0], dtype=np.int64)
-    for row, flags in enumerate(same):
-        if flags.all():
-            longest[row] = n
-            continue
-        start = int(np.flatnonzero(~flags)[0])  # rotate so that a run starts at 0
-        rolled = np.roll(flags, -start)
-        breaks = np.flatnonzero(~rolled)
-        longest[row] = int(np.diff(np.append(breaks, n)).max())
-    return longest
-
-
 def neighbour_counts(codes, n_sizes):
     """How often each ordered pair of sizes is adjacent around the ring, one sequence: an ``(n_sizes, n_sizes)`` table."""
     codes = np.asarray(codes)

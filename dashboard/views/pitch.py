@@ -78,6 +78,7 @@ class PitchView(TabView):
         self._cancel = threading.Event()
         self._poll = None
         self._sizes = ""
+        self._analysed = (None, None)  # (design, its analysis)
         self.optimise_button = pn.widgets.Button(label="Optimise", color="primary", css_classes=["w-pitch-optimise"])
         self.cancel_button = pn.widgets.Button(label="Cancel", disabled=True, css_classes=["w-pitch-cancel"])
         self.apply_button = pn.widgets.Button(label="Apply to design", color="success", disabled=True,
@@ -117,11 +118,15 @@ class PitchView(TabView):
 
     # ------------------------------------------------------------------ the design's sequence
     def _analysis(self, design):
-        try:
-            sequence = design_sequence(design)
-        except TreadexError:
-            return None
-        return analyse(sequence, rules_of(design).ratios)
+        """The analysis of the design's sequence (None without one), made once per design for every figure."""
+        if self._analysed[0] is not design:
+            try:
+                sequence = design_sequence(design)
+                analysis = analyse(sequence, rules_of(design).ratios)
+            except TreadexError:
+                analysis = None
+            self._analysed = (design, analysis)
+        return self._analysed[1]
 
     def _summary(self, design):
         analysis = self._analysis(design)

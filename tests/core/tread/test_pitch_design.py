@@ -9,8 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core.errors import TreadexError
-from core.tread.pitch_design import (analyse, encode, max_run, modulation_spectrum, order_spectrum, run_lengths,
-                                     tonal_orders)
+from core.tread.pitch_design import analyse, encode, modulation_spectrum, order_spectrum, run_lengths, tonal_orders
 
 RATIOS = np.array([0.8, 1.0, 1.2])
 
@@ -113,7 +112,8 @@ def test_many_sequences_at_once_give_what_each_gives_alone():
 def test_runs_are_cyclic():
     codes, lengths = run_lengths(encode("SSMMMS", "SML"))
     assert codes.tolist() == [1, 0] and lengths.tolist() == [3, 3]  # the last S joins the first two
-    assert max_run([[0, 0, 1, 1, 1, 0], [0, 1, 0, 1, 0, 1], [2, 2, 2, 2, 2, 2]]).tolist() == [3, 1, 6]
+    longest = [int(run_lengths(codes)[1].max()) for codes in ([0, 0, 1, 1, 1, 0], [0, 1, 0, 1, 0, 1], [2, 2, 2, 2, 2, 2])]
+    assert longest == [3, 1, 6]
 
 
 def test_the_analysis_of_a_sequence_reports_what_the_cli_prints():
