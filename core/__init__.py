@@ -25,7 +25,7 @@ __version__ = "0.1.0"
 
 _getattr, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["cache", "contact", "design", "errors", "grid", "mechanics", "paper", "road", "rolling", "simulation", "spectra", "tread",
+    submodules=["cache", "contact", "design", "errors", "grid", "mechanics", "paper", "road", "rolling", "simulation", "spectra", "sweep", "tread",
                 "units"],
     submod_attrs={
         "design": ["Design", "EmbeddedFile"],
@@ -36,6 +36,7 @@ _getattr, __dir__, __all__ = _lazy.attach(
         "rolling": ["RollingOptions", "simulate_rolling"],
         "mechanics": ["TreadSection", "discretise", "wave_speed"],
         "spectra": ["amplitude_spectrum", "third_octave_levels"],
+        "sweep": ["run_sweep", "compare"],
     },
 )
 __all__ = sorted([*__all__, "TreadexError", "TreadexWarning"])

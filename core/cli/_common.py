@@ -5,6 +5,7 @@ import csv
 import io
 import json
 import math
+import re
 import sys
 
 import numpy as np
@@ -22,6 +23,35 @@ def positive(text):
     if not math.isfinite(value) or value <= 0:
         raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
     return value
+
+
+def bounded_int(low, high):
+    """argparse type: a whole number in [low, high]."""
+    def parse(text):
+        if not re.fullmatch(r"\s*\d+\s*", str(text)):
+            raise argparse.ArgumentTypeError(f"expected a whole number in {low}..{high}, got {text!r}")
+        value = int(text)
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"must lie in {low}..{high}, got {value}")
+        return value
+
+    parse.__name__ = "whole_number"
+    return parse
+
+
+def bounded_float(low, high, unit=""):
+    """argparse type: a finite number in [low, high] (``unit`` for the message)."""
+    def parse(text):
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not math.isfinite(value) or not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"must lie in [{low:g}, {high:g}]{unit}, got {text}")
+        return value
+
+    parse.__name__ = "number"
+    return parse
 
 
 def add_units_option(parser, default="si", help=None):

@@ -7,7 +7,7 @@ import sys
 import warnings
 
 from ..errors import TreadexError
-from ._common import add_json_option, emit_json
+from ._common import add_json_option, bounded_float, bounded_int, emit_json
 
 EPILOG_ANALYSE = """examples:
   treadex pitch analyse SMLLMS --ratios S=0.8,M=1,L=1.2
@@ -78,33 +78,6 @@ def orders_type(text):
     return int(match[1]), int(match[2])
 
 
-def _bounded_int(low, high):
-    def parse(text):
-        if not re.fullmatch(r"\s*\d+\s*", str(text)):
-            raise argparse.ArgumentTypeError(f"expected a whole number in {low}..{high}, got {text!r}")
-        value = int(text)
-        if not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"must lie in {low}..{high}, got {value}")
-        return value
-
-    parse.__name__ = "whole_number"
-    return parse
-
-
-def _bounded_float(low, high, unit=""):
-    def parse(text):
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-        if not math.isfinite(value) or not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"must lie in [{low:g}, {high:g}]{unit}, got {text}")
-        return value
-
-    parse.__name__ = "number"
-    return parse
-
-
 def _pair(text):
     letters = str(text).strip().upper()
     if not re.fullmatch(r"[A-Z]{2}", letters):
@@ -135,21 +108,21 @@ def register(subparsers):
     optimise.add_argument("--out", metavar="FILE.treadex.json",
                           help="with --project: write the design with the new sequence, and roll both")
     optimise.add_argument("--ratios", type=ratios_type, help="length ratio per letter (default S=0.8,M=1,L=1.2)")
-    optimise.add_argument("--max-run", type=_bounded_int(1, 10_000), help="longest run of equal pitches")
-    optimise.add_argument("--min-run", type=_bounded_int(1, 10_000), default=1, help="shortest run (default 1)")
+    optimise.add_argument("--max-run", type=bounded_int(1, 10_000), help="longest run of equal pitches")
+    optimise.add_argument("--min-run", type=bounded_int(1, 10_000), default=1, help="shortest run (default 1)")
     optimise.add_argument("--forbid", type=_pair, action="append", default=[], metavar="AB",
                           help="sizes that may not be neighbours, e.g. SL (repeatable)")
     optimise.add_argument("--orders", type=orders_type, help="orders of the tonal peak, LO:HI (default N/2:4N)")
-    optimise.add_argument("--modulation-weight", type=_bounded_float(0, 1000), default=0.0,
+    optimise.add_argument("--modulation-weight", type=bounded_float(0, 1000), default=0.0,
                           help="weight of the modulation peak in the objective (default 0)")
-    optimise.add_argument("--seed", type=_bounded_int(0, 2**31 - 1), default=1, help="seed (default 1)")
-    optimise.add_argument("--restarts", type=_bounded_int(1, 1000), default=4, help="independent searches (default 4)")
-    optimise.add_argument("--iterations", type=_bounded_int(1, 10_000_000), default=3000,
+    optimise.add_argument("--seed", type=bounded_int(0, 2**31 - 1), default=1, help="seed (default 1)")
+    optimise.add_argument("--restarts", type=bounded_int(1, 1000), default=4, help="independent searches (default 4)")
+    optimise.add_argument("--iterations", type=bounded_int(1, 10_000_000), default=3000,
                           help="tabu iterations per restart (default 3000)")
-    optimise.add_argument("--time-limit", type=_bounded_float(0.1, 86_400, " s"),
+    optimise.add_argument("--time-limit", type=bounded_float(0.1, 86_400, " s"),
                           help="wall time per restart [s] (the result then depends on the machine)")
     engine = optimise.add_mutually_exclusive_group()
-    engine.add_argument("--workers", type=_bounded_int(1, 256), help="processes of the local Dask cluster "
+    engine.add_argument("--workers", type=bounded_int(1, 256), help="processes of the local Dask cluster "
                         "(default one per core; 1: in this process)")
     engine.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, e.g. tcp://host:8786")
     add_json_option(optimise)

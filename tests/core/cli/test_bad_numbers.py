@@ -45,9 +45,13 @@ BASES = {
     "pressures": [str(data_path("paper_table1.csv")), "--load", "100", "--area", "0.01"],
     "pitch analyse": ["SMLLMS"],
     "pitch optimise": ["--counts", "S=3,M=4,L=3"],  # few enough to search exhaustively: no cluster starts
+    "sweep": ["summer-4rib", "--element-mm", "4", "--load-n", "4000", "--speed-kmh", "80", "--vary", "road.seed=1",
+              "--json"],  # one point: it runs in this process
 }
 #: ``report`` shares its design options with ``design`` and ``roll`` (and writes a 3 MB page when it runs).
 SHARED = {"report": "roll"}
+#: ``sweep`` adds its own options to those of ``roll``: only its own are tried.
+EXTENDS = {"sweep": "roll"}
 
 
 def _commands(parser, prefix=""):
@@ -63,12 +67,16 @@ def _commands(parser, prefix=""):
 def numeric_options():
     """(command, option) for every option of every command that takes one number."""
     found = []
-    for command, parser in _commands(build_parser()):
+    parsers = dict(_commands(build_parser()))
+    for command, parser in parsers.items():
         if command == "serve" or command in SHARED:
             continue
+        inherited = {o for a in parsers[EXTENDS[command]]._actions for o in a.option_strings} \
+            if command in EXTENDS else set()
         for action in parser._actions:
             if action.option_strings and action.type is not None and action.nargs is None \
-                    and getattr(action.type, "__name__", "") not in ("str", "lower"):
+                    and getattr(action.type, "__name__", "") not in ("str", "lower") \
+                    and action.option_strings[-1] not in inherited:
                 found.append((command, action.option_strings[-1]))
     return found
 

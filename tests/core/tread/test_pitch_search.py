@@ -202,55 +202,10 @@ def test_every_sequence_the_tabu_search_returns_keeps_the_rules(rules, seed):
     assert keeps(result.codes, rules) and decode(result.codes, rules.sizes) == result.sequence
 
 
-@pytest.fixture(scope="module")
-def scheduler():
-    """A Dask scheduler and one worker process on 127.0.0.1 (started here, ended by PID)."""
-    import shutil
-    import socket
-    import subprocess
-    import sys
-    import time
-    from pathlib import Path
-
-    dask = shutil.which("dask", path=str(Path(sys.executable).parent))
-    assert dask is not None, "the dask command line is missing from the venv"
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    address = f"tcp://127.0.0.1:{port}"
-    options = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
-    processes = [subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", str(port),
-                                   "--no-dashboard"], **options)]
-    processes.append(subprocess.Popen([dask, "worker", address, "--nworkers", "1", "--nthreads", "1",
-                                       "--no-dashboard", "--host", "127.0.0.1"], **options))
-    try:
-        from distributed import Client
-
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                with Client(address, timeout=5) as client:
-                    if client.scheduler_info()["workers"]:
-                        break
-            except OSError:
-                pass
-            assert time.monotonic() < deadline, "the scheduler and its worker did not come up"
-            time.sleep(0.5)
-        yield address
-    finally:
-        for process in reversed(processes):
-            process.terminate()
-        for process in processes:
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                process.kill()
-
-
-def test_restarts_on_a_running_scheduler_give_what_one_process_gives(scheduler):
+def test_restarts_on_a_running_scheduler_give_what_one_process_gives(dask_scheduler):
     rules = PitchRules({"S": 8, "M": 16, "L": 8}, max_run=4, forbid=("SL",))
     here = optimise(rules, exact=False, restarts=2, iterations=40, workers=1, seed=11)
-    remote = optimise(rules, exact=False, restarts=2, iterations=40, scheduler=scheduler, seed=11)
+    remote = optimise(rules, exact=False, restarts=2, iterations=40, scheduler=dask_scheduler, seed=11)
     assert remote.sequence == here.sequence and remote.objective == here.objective
 
 
