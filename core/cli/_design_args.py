@@ -417,15 +417,15 @@ def compound_from_args(args, base=None):
     return _replace(base, changes)
 
 
-def load_project(path):
-    """The :class:`~core.design.Design` of a project file; TreadexError (one line) for any bad file."""
+def load_project(path, flag="--project"):
+    """The :class:`~core.design.Design` of a project file; TreadexError (one line, naming ``flag``) for any bad file."""
     from ..design import Design
 
     path = Path(path)
     if path.is_dir():
-        raise TreadexError(f"--project: {path} is a directory, not a .treadex.json file")
+        raise TreadexError(f"{flag}: {path} is a directory, not a .treadex.json file")
     if not path.exists():
-        raise TreadexError(f"--project: file not found: {path}")
+        raise TreadexError(f"{flag}: file not found: {path}")
     try:
         return Design.load(path)
     except TreadexError as exc:  # rules between settings name the setting only: name the file too

@@ -10,6 +10,7 @@ EPILOG = """examples:
   treadex report summer-4rib --load-n 4000 --speed-kmh 80 --out report.html
   treadex report --project design.treadex.json --out report.html
   treadex report --project design.treadex.json --road-kind smooth --out smooth.html
+  treadex report --project candidate.treadex.json --compare-with baseline.treadex.json --out ab.html
 
 The report is one self-contained HTML file (all JavaScript and CSS inline): it opens offline.
 """
@@ -28,6 +29,9 @@ def register(subparsers):
     add_design_options(parser)
     parser.add_argument("--out", metavar="report.html", required=True, help="HTML file to write")
     parser.add_argument("--title", default="treadex report", help="report title (default: treadex report)")
+    parser.add_argument("--compare-with", metavar="BASE.treadex.json",
+                        help="add a 'Compared with' section: this design (B) against the project's (A): the fields "
+                        "that differ, each metric's change and the change per 1/3-octave band")
     parser.set_defaults(run=run)
 
 
@@ -36,10 +40,13 @@ def run(args):
 
     from ..units import unit_system
 
+    from ._design_args import load_project
+
+    baseline = load_project(args.compare_with, "--compare-with") if args.compare_with else None
     simulation = simulate_args(args)
     from dashboard.report import write_report  # the UI only now: the design and the run are checked
 
-    missing = write_report(args.out, simulation, title=args.title)
+    missing = write_report(args.out, simulation, title=args.title, baseline=baseline)
     for note in simulation.notes:  # as `treadex roll` gives them; the report lists them too
         print(f"treadex report: warning: {note}", file=sys.stderr)
     sys.stderr.flush()

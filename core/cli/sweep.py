@@ -109,6 +109,7 @@ def run(args):
         "dims": {name: int(size) for name, size in dataset["status"].sizes.items()},
         "failed": len(failed),
         "workers": int(dataset.attrs["workers"]),
+        "resumed": int(dataset.attrs["resumed"]),
         "wall_s": wall,
         "out": args.out,
         "design_key": base.key,
@@ -119,7 +120,8 @@ def run(args):
         emit_json(report)
         return 0
     dims = " x ".join(f"{n} {s}" for n, s in report["dims"].items())
-    print(f"swept {report['points']} points ({dims}) on {report['workers']} worker(s) in {wall:.3g} s; "
+    kept = f", {report['resumed']} kept from {args.out}" if args.resume else ""
+    print(f"swept {report['points']} points ({dims}{kept}) on {report['workers']} worker(s) in {wall:.3g} s; "
           f"{report['failed']} failed" + (f"; wrote {args.out}" if args.out else ""))
     table = dataset[["dominant_frequency", "tonal_peak_level", "overall_level"]].to_dataframe() \
         if {"dominant_frequency", "tonal_peak_level", "overall_level"} <= set(dataset) else None

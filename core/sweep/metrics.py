@@ -40,8 +40,9 @@ SCALARS = {
     "rotation_frequency": ("Hz", "wheel rotation frequency V / C"),
     "frequency_resolution": ("Hz", "line spacing of the run's spectra, 1 / duration"),
 }
-#: Metrics computed when none are asked for (all of them).
-DEFAULT_METRICS = tuple(SCALARS)
+#: Metrics computed when none are asked for: all but the equilibrium check, which rebuilds 65 frames
+#: (two thirds of the metrics' time; the rolling engine's tests hold Eq. 5 already).
+DEFAULT_METRICS = tuple(name for name in SCALARS if name != "equilibrium_error")
 
 
 def level_db(amplitude):

@@ -145,7 +145,8 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
     Returns
     -------
     xarray.Dataset
-        See :mod:`core.sweep.dataset`; ``attrs`` also hold ``workers`` and ``wall_s``.
+        See :mod:`core.sweep.dataset`; ``attrs`` also hold ``workers``, ``wall_s`` and
+        ``resumed`` (the finished points kept from ``out``).
 
     Raises
     ------
@@ -184,6 +185,7 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
         groups.setdefault(roll_group(design, base), []).append((flat, plan.changes(flat)))
     tasks = list(groups.values())
     total, done = plan.size, len(results)
+    resumed = sum(1 for r in results.values() if r["status"] == OK)
     if progress is not None:
         progress(done, total)
 
@@ -204,6 +206,7 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
             last_write = time.perf_counter()
     dataset = build_dataset(plan, results, options)
     dataset.attrs["workers"] = used
+    dataset.attrs["resumed"] = resumed
     dataset.attrs["wall_s"] = time.perf_counter() - started
     if out is not None:
         write_dataset(dataset, out)
@@ -217,10 +220,11 @@ def _execute(tasks, body, files, options, client, workers, scheduler, cancel):
         return
     if client is None and scheduler is None and (workers == 1 or len(tasks) == 1 and workers is None):
         yield 1
-        for points in tasks:
-            if cancel is not None and cancel():
-                return
-            yield evaluate_points(body, files, points, options)
+        for points in tasks:  # point by point: the process's cache shares a group's roll all the same
+            for point in points:
+                if cancel is not None and cancel():
+                    return
+                yield evaluate_points(body, files, [point], options)
         return
     if client is not None:
         yield from _on_client(client, tasks, body, files, options, cancel)

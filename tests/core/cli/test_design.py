@@ -386,6 +386,22 @@ def test_report_from_options_and_from_a_project(tmp_path):
     assert again.stdout.splitlines()[1:] == lines[1:]  # the same design says the same things
 
 
+def test_report_compare_with_a_baseline_project(tmp_path):
+    base = Design().replace({"tread.element_size": 2e-3, "road.kind": "smooth", "analysis.upper_frequency": 1500.0})
+    base.save(tmp_path / "a.treadex.json")
+    base.replace("operating.load", 5000.0).save(tmp_path / "b.treadex.json")
+    done = treadex("report", "--project", tmp_path / "b.treadex.json", "--compare-with", tmp_path / "a.treadex.json",
+                   "--out", tmp_path / "ab.html")
+    assert done.returncode == 0, done.stderr
+    page = (tmp_path / "ab.html").read_text(encoding="utf-8")
+    assert "Compared with" in page and "operating.load" in page and base.key in page
+    missing = treadex("report", "--project", tmp_path / "b.treadex.json", "--compare-with", tmp_path / "none.json",
+                      "--out", tmp_path / "x.html")
+    assert missing.returncode == 2
+    assert missing.stderr.strip() == f"treadex report: error: --compare-with: file not found: {tmp_path / 'none.json'}"
+    assert not (tmp_path / "x.html").exists()
+
+
 def test_a_project_needs_no_load_speed_or_source(tmp_path, capsys):
     path = Design().replace({"tread.element_size": 2e-3, "operating.revolutions": 0.5}).save(tmp_path / "d.json")
     assert main(["roll", "--project", str(path), "--fmax", "1500", "--json"]) == 0

@@ -69,7 +69,7 @@ def test_resume_runs_only_the_unfinished_points(tmp_path):
     argv = ("sweep", *COARSE, "--speed-kmh", "80", "--vary", "road.seed=1:3:3", "--workers", "1", "--out", out)
     assert run(*argv)[0] == 0
     status, text, _ = run(*argv, "--resume", "--json")
-    assert status == 0 and json.loads(text)["points"] == 3
+    assert status == 0 and json.loads(text)["points"] == 3 and json.loads(text)["resumed"] == 3
     assert read_dataset(out).status.values.tolist() == ["ok"] * 3
 
 

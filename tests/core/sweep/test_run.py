@@ -145,6 +145,10 @@ def test_resume_refuses_the_file_of_another_sweep(base, tmp_path):
 def test_cancel_leaves_the_other_points_not_run(base):
     ds = run_sweep(base, ["road.seed=1:3:3"], workers=1, cancel=lambda: True, bands=False)
     assert ds.status.values.tolist() == ["not run"] * 3 and ds.attrs["failed"] == 0
+    done = []
+    speeds = run_sweep(base, ["operating.speed_kmh=50:90:3"], workers=1, bands=False,
+                       progress=lambda finished, total: done.append(finished), cancel=lambda: done[-1] >= 1)
+    assert speeds.status.values.tolist() == ["ok", "not run", "not run"]  # one roll group, stopped after a point
 
 
 @pytest.mark.parametrize("suffix", [".nc", ".zarr"])
@@ -200,3 +204,19 @@ def test_an_unreachable_scheduler_is_a_clear_error(base, monkeypatch):
         port = probe.getsockname()[1]
     with pytest.raises(TreadexError, match=f"scheduler: cannot reach tcp://127.0.0.1:{port}"):
         run_sweep(base, ["road.seed=1,2"], scheduler=f"tcp://127.0.0.1:{port}")
+
+
+def test_a_design_travels_without_its_files_bytes_and_is_rebuilt_with_them():
+    from core.sweep.run import design_from_light, light_design
+
+    image = Path(__file__).parents[3] / "patterns" / "library" / "block-tiebar.png"
+    data = image.read_bytes()
+    design = Design(tread=TreadDesign.from_image("b.png", data, width=0.16, length=0.032, depth_map=True,
+                                                 tire_size="205/55R16"))
+    body, files = light_design(design)
+    import json
+
+    text = json.dumps(body)
+    assert "base64" not in text and len(design.to_json(indent=None)) - len(text) > len(data)  # the bytes stay out
+    assert files == {design.tread.image.sha256: data}
+    assert design_from_light(body, files) == design
