@@ -191,11 +191,9 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
 
     last_write = time.perf_counter()
     body, files = light_design(base)
-    used = 1
-    for finished in _execute(tasks, body, files, options, client, workers, scheduler, cancel):
-        if isinstance(finished, int):
-            used = finished
-            continue
+    stream = _execute(tasks, body, files, options, client, workers, scheduler, cancel)
+    used = next(stream)  # the number of workers, once the engine is up
+    for finished in stream:
         for flat, figures in finished:
             results[flat] = figures
         done += len(finished)
