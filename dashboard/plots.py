@@ -50,7 +50,8 @@ def configure():
     hv.extension("bokeh", logo=False)
     bokeh.core.validation.silence(FIXED_SIZING_MODE, True)
     hv.opts.defaults(*(getattr(hv.opts, kind)(fontsize={"title": TITLE_SIZE})
-                       for kind in ("Overlay", "Image", "Curve", "Bars", "Points", "Scatter", "Spikes", "Rectangles")))
+                       for kind in ("Overlay", "Image", "QuadMesh", "Curve", "Bars", "Points", "Scatter", "Spikes",
+                                    "Rectangles")))
 
 
 def _mm(units):
@@ -332,3 +333,68 @@ def frf_plot(frf, which):
               for k, node in enumerate(_nodes(values.shape[1]))]
     return hv.Overlay(curves + [rod]).opts(hv.opts.Curve(xlabel="frequency [Hz]", ylabel=ylabel, **_CURVE),
                                            hv.opts.Overlay(title=title, legend_position="right"))
+
+
+#: SI unit of a sweep or comparison metric (core.sweep.SCALARS) → the display quantity it is shown in.
+METRIC_QUANTITIES = {"N": "force", "Pa": "pressure", "m": "small_length"}
+
+
+def metric_display(unit, units):
+    """How a metric in SI ``unit`` is shown in ``units``: ``(label, SI values → display values)``.
+
+    Forces, pressures and lengths take the display unit; a level re 1 N becomes a level
+    re 1 of the display force (re 1 lbf is 20·log10(4.448) = 12.96 dB below re 1 N), as
+    the Spectra tab gives it; frequencies and plain numbers stay.
+
+    Examples
+    --------
+    >>> label, shown = metric_display("dB re 1 N", "US")
+    >>> label, round(float(shown(0.0)), 2)
+    ('dB re 1 lbf', -12.96)
+    """
+    if unit in METRIC_QUANTITIES:
+        quantity = METRIC_QUANTITIES[unit]
+        return du.label(units, quantity), lambda values: du.from_si(units, quantity, np.asarray(values, float))
+    if unit.endswith("re 1 N"):
+        force = du.label(units, "force")
+        offset = 20 * np.log10(du.factor(units, "force"))
+        return f"{unit[:-1]}{force}", lambda values: np.asarray(values, float) - offset
+    return unit, lambda values: np.asarray(values, float)
+
+
+#: Labels of the two designs of a comparison in its figures.
+COMPARED = ("A (baseline)", "B (this design)")
+
+
+def compared_spectra(comparison, zone, units):
+    """A zone force's amplitude spectra of designs A and B of a :func:`core.sweep.compare` dataset, overlaid.
+
+    On log axes: a line of zero amplitude (a constant force's whole spectrum) is left out.
+    """
+    force = du.label(units, "force")
+    frequency = np.asarray(comparison["frequency"].values)
+    keep = frequency > 0
+    curves = []
+    for label, name in zip(COMPARED, ("A", "B")):
+        values = du.from_si(units, "force", comparison["amplitude"].sel(design=name, zone=zone).values)[keep]
+        values = np.where(values > 0, values, np.nan)
+        curves.append(hv.Curve((frequency[keep], values), "frequency", "amplitude", label=label))
+    return hv.Overlay(curves).opts(
+        hv.opts.Curve(logx=True, logy=True, xlabel="frequency [Hz]", ylabel=f"amplitude [{force}]",
+                      responsive=True, height=320, tools=["hover"], framewise=True),
+        hv.opts.Overlay(title=f"Amplitude spectra of zone {zone}: A and B", legend_position="right"))
+
+
+def band_difference_plot(comparison, zone, title=None):
+    """B − A of a zone force's 1/3-octave levels [dB] as bars, one slot for every band of the comparison.
+
+    A band that is empty in either design (no spectral line in it) has no bar. Every band
+    keeps its slot: bars that change in number between two frames of one figure break
+    BokehJS's update (a "Size mismatch" error in the page).
+    """
+    difference = np.asarray(comparison["band_difference"].sel(zone=zone).values, float)
+    centres = np.asarray(comparison["band"].values, float)
+    bars = hv.Bars(([f"{c:g}" for c in centres], difference), "band [Hz]", "B − A").opts(
+        ylabel="B − A [dB]", xrotation=60, responsive=True, height=300, tools=["hover"], framewise=True,
+        title=title or f"1/3-octave level change B − A, zone {zone}", color="#4c78a8")
+    return bars

@@ -7,9 +7,14 @@ notes from ``simulation.notes``, the plots from its stages. Panel's
 links on the CDN are inlined by :func:`dashboard.offline.inline_cdn_links`, so the
 file opens with no network. Every user-supplied string (titles, file and pattern
 names, tire sizes, notes) is HTML-escaped.
+
+Given a ``baseline`` design, the report also compares the simulation's design (B) with
+it (A) through :func:`core.sweep.compare`: the fields that differ, each metric's A, B and
+B − A, and the change of every 1/3-octave level of the leading zone.
 """
 
 import dataclasses
+import json
 import tempfile
 from pathlib import Path
 
@@ -149,7 +154,84 @@ def validation_notes(simulation):
     return "<ul>" + "".join(f"<li>{html_text(i)}</li>" for i in items) + "</ul>"
 
 
-def build_report(simulation, title="treadex report"):
+def field_text(path, value, units):
+    """A design field's value (as :func:`core.sweep.changed_fields` gives it, SI) as text in the display units."""
+    from core.errors import TreadexError
+    from core.sweep.axes import field_spec
+
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        try:
+            _, si_unit = field_spec(path)
+        except TreadexError:
+            si_unit = ""
+        text, unit = _text(value, si_unit, units)
+        return f"{text} {unit}".strip()
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    text = json.dumps(value, ensure_ascii=False) if isinstance(value, (list, dict)) else str(value)
+    return text if len(text) <= 80 else text[:79] + "…"
+
+
+def changed_rows(design_a, design_b):
+    """The fields in which B differs from A: ``[(path, A text, B text)]`` in B's display units."""
+    from core.sweep import changed_fields
+
+    units = design_b.units
+    return [(path, field_text(path, a, units), field_text(path, b, units))
+            for path, a, b in changed_fields(design_a, design_b)]
+
+
+def metric_rows(comparison, units):
+    """Each scalar metric of a :func:`core.sweep.compare` dataset: ``[(metric, unit, A, B, B − A)]`` as text."""
+    from core.sweep import SCALARS
+
+    rows = []
+    for name in (n for n in SCALARS if n in comparison):
+        label, shown = plots.metric_display(comparison[name].attrs["units"], units)
+        a, b = shown(comparison[name].values)
+        change = b - a  # a level's offset cancels
+        cells = ["—" if not np.isfinite(v) else f"{v:.6g}" for v in (a, b)]
+        delta = "—" if not np.isfinite(change) else f"{change:+.4g}"
+        rows.append((name, label, *cells, delta))
+    return rows
+
+
+def _cells(row, header=False):
+    tags = ["th"] + ["th" if header else "td"] * (len(row) - 1)
+    return "<tr>" + "".join(f"<{t}>{html_text(c)}</{t}>" for t, c in zip(tags, row)) + "</tr>"
+
+
+def comparison_html(comparison, design_a, design_b, heading="h3"):
+    """The changed fields and the metric table of a comparison as HTML (every string escaped)."""
+    changed = changed_rows(design_a, design_b)
+    if changed:
+        fields = ("<table class='changed'>" + _cells(("field", "A", "B"), header=True)
+                  + "".join(_cells(row) for row in changed) + "</table>")
+    else:
+        fields = "<p class='changed'>No field differs: A and B are the same design.</p>"
+    metrics = ("<table class='metrics'>" + _cells(("metric", "unit", "A", "B", "B − A"), header=True)
+               + "".join(_cells(row) for row in metric_rows(comparison, design_b.units)) + "</table>")
+    zone = html_text(comparison.attrs.get("zone", "leading"))
+    h = heading
+    return f"<{h}>Changed fields</{h}>{fields}<{h}>Metrics ({zone} zone)</{h}>{metrics}"
+
+
+def compared_with(baseline, design):
+    """The report's "Compared with" section: panes of the changed fields, the metrics and the band changes."""
+    from core.sweep import compare
+
+    comparison = compare(baseline, design, zone="leading")
+    intro = (f"<h2>Compared with</h2><p>A is the baseline (design key <code>{html_text(baseline.key)}</code>), "
+             f"B this report's design (<code>{html_text(design.key)}</code>); B − A of each figure, of a "
+             "level in dB.</p>")
+    bars = plots.band_difference_plot(comparison, "leading", "1/3-octave level change B − A, leading zone")
+    return [pn.pane.HTML(intro + comparison_html(comparison, baseline, design)),
+            pn.pane.HoloViews(bars.opts(responsive=False, width=900, height=340))]
+
+
+def build_report(simulation, title="treadex report", baseline=None):
     """A Panel layout of the report of a simulation (static plots, nothing bound to a server).
 
     Parameters
@@ -158,6 +240,10 @@ def build_report(simulation, title="treadex report"):
         The design and its result; the display units are the design's.
     title : str
         Heading of the report (escaped).
+    baseline : core.design.Design, optional
+        A design to compare with: a "Compared with" section gives the fields that
+        differ, each metric's A (the baseline), B (this design) and B − A, and the
+        change of the leading zone's 1/3-octave levels (:func:`core.sweep.compare`).
     """
     hv.extension("bokeh", logo=False)
     design, run = simulation.design, simulation.run
@@ -174,6 +260,8 @@ def build_report(simulation, title="treadex report"):
     for section, rows in design_parameters(design).items():
         parts.append(pn.pane.HTML(f"<h3>{html_text(section)}</h3>" + _table(rows)))
     parts.append(pn.pane.HTML("<h2>Validation notes</h2>" + validation_notes(simulation)))
+    if baseline is not None:
+        parts += compared_with(baseline, design)
     maps = []
     image = simulation.tread
     rows, cols = image.pixel_t.shape
@@ -219,7 +307,7 @@ def build_report(simulation, title="treadex report"):
     return pn.Column(*parts, width=960)
 
 
-def write_report(path, simulation, title="treadex report"):
+def write_report(path, simulation, title="treadex report", baseline=None):
     """Write the self-contained report to ``path``; returns the CDN paths left as links (normally none).
 
     The report is built as the current document of a document of its own: built in an
@@ -230,7 +318,7 @@ def write_report(path, simulation, title="treadex report"):
     from panel.io.state import set_curdoc
 
     with set_curdoc(Document()), tempfile.TemporaryDirectory(prefix="treadex-report-") as folder:
-        layout = build_report(simulation, title)
+        layout = build_report(simulation, title, baseline=baseline)
         raw = Path(folder) / "report.html"
         layout.save(str(raw), resources="inline", title=title)
         text, missing = inline_cdn_links(raw.read_text(encoding="utf-8"))
@@ -238,9 +326,9 @@ def write_report(path, simulation, title="treadex report"):
     return missing
 
 
-def report_html(simulation, title="treadex report"):
-    """The report of a simulation as HTML text."""
+def report_html(simulation, title="treadex report", baseline=None):
+    """The report of a simulation as HTML text (compared with ``baseline``, a Design, when given)."""
     with tempfile.TemporaryDirectory(prefix="treadex-report-") as folder:
         path = Path(folder) / "report.html"
-        write_report(path, simulation, title)
+        write_report(path, simulation, title, baseline=baseline)
         return path.read_text(encoding="utf-8")

@@ -195,7 +195,7 @@ class ProjectPanel(Viewer):
     def _report_bytes(self):
         from .report import report_html
 
-        return io.BytesIO(report_html(self.state.simulation).encode("utf-8"))
+        return io.BytesIO(report_html(self.state.simulation, baseline=self.state.baseline).encode("utf-8"))
 
     def __panel__(self):
         return self._layout

@@ -88,6 +88,8 @@ class AppState(param.Parameterized):
     notes = param.List(default=[], precedence=HIDDEN, doc="Warnings of the last successful run (validation notes).")
     last_error = param.String(default="", precedence=HIDDEN, doc="Message of the last refused change.")
     busy = param.Boolean(default=False, precedence=HIDDEN, doc="True while the core computes.")
+    baseline = param.ClassSelector(class_=Design, default=None, allow_None=True, precedence=HIDDEN,
+                                   doc="The design pinned as baseline (A) of the comparison and the report.")
 
     def __init__(self, notify=None, warn=None, pattern=None, design=None, compute=True, batch=None, **params):
         design = Design() if design is None else design
@@ -243,6 +245,17 @@ class AppState(param.Parameterized):
                 return self._refuse(f"tread: upload {what} first")
         self.selected_region = None
         return self.edit({"tread": tread, "analysis.probes": ()})
+
+    # ------------------------------------------------------------------ the baseline (issue 16)
+    def pin_baseline(self):
+        """Pin the design in force as the baseline (A) that the Compare tab and the report compare with."""
+        self.baseline = self.design
+        return True
+
+    def clear_baseline(self):
+        """Remove the baseline."""
+        self.baseline = None
+        return True
 
     # ------------------------------------------------------------------ uploads and projects
     def refuse_large_upload(self, filename, size):

@@ -1,5 +1,6 @@
-"""Render the manual's figures: the leading-edge spectrum of the app's opening design, and a pitch sequence
-before and after optimisation (docs/pitch.md).
+"""Render the manual's figures: the leading-edge spectrum of the app's opening design, a pitch sequence
+before and after optimisation (docs/pitch.md), and a speed sweep's Campbell diagram and an A/B comparison
+(docs/sweeps.md).
 
     .venv/bin/python docs/make_figures.py
 
@@ -21,6 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from core import Design, simulate  # noqa: E402
+from core.design import TreadDesign  # noqa: E402
 from core.spectra import NYQUIST, PITCH_HARMONICS, QUASI_STATIC_LIMIT, spectrum_markers  # noqa: E402
 
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -29,6 +31,10 @@ CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-
 TOP = 5000.0
 FIGURE = ROOT / "docs" / "spectrum.png"
 PITCH_FIGURE = ROOT / "docs" / "pitch.png"
+CAMPBELL_FIGURE = ROOT / "docs" / "sweep-campbell.png"
+COMPARE_FIGURE = ROOT / "docs" / "sweep-compare.png"
+#: The speeds of the Campbell diagram [km/h] (A:B:K as `treadex sweep --vary` takes them).
+CAMPBELL_SPEEDS = "30:130:21"
 
 
 def spectrum_simulation(design=None):
@@ -110,6 +116,74 @@ def pitch_figure(comparison):
     return column(top, bottom)
 
 
+def campbell_sweep(design=None, speeds=CAMPBELL_SPEEDS):
+    """A speed sweep of the design (default ``Design()``) keeping its spectra, in this process."""
+    from core.sweep import run_sweep
+
+    design = Design() if design is None else design
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return run_sweep(design, [f"operating.speed_kmh={speeds}"], spectra=True, bands=False, workers=1)
+
+
+def campbell_figure(dataset, harmonics=4):
+    """The leading-zone force level against speed and frequency, with the pitch-harmonic order lines."""
+    from bokeh.models import ColorBar, LinearColorMapper
+    from bokeh.plotting import figure
+
+    from core.sweep import campbell
+
+    diagram = campbell(dataset, harmonics=harmonics)
+    speed, frequency = diagram.speed, diagram.frequency
+    step = speed[1] - speed[0]
+    low = float(np.nanpercentile(diagram.level, 5))
+    mapper = LinearColorMapper(palette="Viridis256", low=low, high=float(np.nanmax(diagram.level)), nan_color="white")
+    plot = figure(width=900, height=440, x_range=(speed[0] - step / 2, speed[-1] + step / 2),
+                  y_range=(0, frequency[-1]), toolbar_location=None, x_axis_label=f"speed [{diagram.unit}]",
+                  y_axis_label="frequency [Hz]",
+                  title="Campbell diagram: leading-zone force of summer-4rib on the random road [dB re 1 N], "
+                        f"pitch harmonics 1-{harmonics} as order lines")
+    # rows of the image are frequencies (y), columns speeds (x)
+    plot.image(image=[diagram.level.T], x=speed[0] - step / 2, y=0, dw=speed[-1] - speed[0] + step,
+               dh=frequency[-1], color_mapper=mapper)
+    for h, line in diagram.orders.items():
+        plot.line(speed, line, color="white", line_dash="dashed", line_width=1.5)
+    plot.add_layout(ColorBar(color_mapper=mapper, title="dB re 1 N"), "right")
+    return plot
+
+
+def comparison_designs():
+    """A: the app's opening design; B: the same with the block pattern with tie-bars."""
+    a = Design()
+    return a, a.replace("tread", TreadDesign(pattern="block-tiebar"))
+
+
+def comparison_figure(dataset):
+    """Two rows: both leading-zone spectra overlaid, and B - A per 1/3-octave band."""
+    from bokeh.layouts import column
+    from bokeh.models import FactorRange
+    from bokeh.plotting import figure
+
+    frequency = dataset.frequency.values
+    top = figure(width=900, height=300, x_range=(0, frequency[-1]), toolbar_location=None,
+                 y_axis_label="amplitude [N]", x_axis_label="frequency [Hz]",
+                 title="Leading-zone force spectra: A summer-4rib, B block-tiebar (4 kN, 80 km/h, random road)")
+    for label, colour in (("A", "grey"), ("B", "darkorange")):
+        top.line(frequency[1:], dataset.amplitude.sel(design=label, zone="leading").values[1:], color=colour,
+                 line_width=1.2, legend_label=label)
+    top.legend.location = "top_right"
+    difference = dataset.band_difference.sel(zone="leading")
+    keep = np.isfinite(difference.values)
+    bands = [f"{c:g}" for c in dataset.band.values[keep]]
+    values = difference.values[keep]
+    bottom = figure(width=900, height=280, x_range=FactorRange(*bands), toolbar_location=None,
+                    x_axis_label="1/3-octave band [Hz]", y_axis_label="B - A [dB]",
+                    title=f"Change per 1/3-octave band; overall {float(dataset.overall_level_change):+.1f} dB")
+    bottom.vbar(x=bands, top=values, width=0.8, color=["darkorange" if v > 0 else "steelblue" for v in values])
+    bottom.xaxis.major_label_orientation = 0.9
+    return column(top, bottom)
+
+
 def screenshot(plot, path, size=(940, 460)):
     """Save ``plot`` as a PNG with Debian's chromium."""
     from bokeh.io import save
@@ -138,5 +212,17 @@ if __name__ == "__main__":
     comparison, result = pitch_comparison(pitch_design())
     screenshot(pitch_figure(comparison), PITCH_FIGURE, size=(940, 640))
     summary = comparison.summary()
+    sweep = campbell_sweep()
+    screenshot(campbell_figure(sweep), CAMPBELL_FIGURE, size=(940, 470))
+    print(f"{CAMPBELL_FIGURE}: {sweep.sizes['operating.speed_kmh']} speeds in {sweep.attrs['wall_s']:.1f} s, "
+          f"{sweep.attrs['failed']} failed")
+    from core.sweep import compare
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        compared = compare(*comparison_designs())
+    screenshot(comparison_figure(compared), COMPARE_FIGURE, size=(940, 620))
+    print(f"{COMPARE_FIGURE}: overall level change {float(compared.overall_level_change):+.2f} dB, tonal peak "
+          f"{float(compared.tonal_peak_level_change):+.2f} dB")
     print(f"{PITCH_FIGURE}: {result.sequence}: tonal peak {summary['before']['tonal_peak']:.4f} -> "
           f"{summary['after']['tonal_peak']:.4f} ({result.evaluations:,} evaluations, {result.wall_s:.1f} s)")

@@ -340,3 +340,51 @@ def test_the_spectrum_figure_draws_the_run_and_its_markers():
     np.testing.assert_array_equal(line.data_source.data["x"], spectrum.frequency[1:])
     assert plot.title.text.startswith("summer-4rib, 4 kN, 80 km/h, random road MPD 0.8 mm")
     assert any("quasi-static" in note for note in simulation.notes)  # Design()'s 2,500 Hz band is above 1,833 Hz
+
+
+def _figures_module():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("make_figures", ROOT / "docs" / "make_figures.py")
+    figures = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(figures)
+    return figures
+
+
+def test_the_campbell_figure_draws_the_sweep_and_its_order_lines():
+    import numpy as np
+    from bokeh.models import GlyphRenderer, Image, Line
+
+    from core.design import Design
+    from core.sweep import campbell
+
+    figures = _figures_module()
+    sweep = figures.campbell_sweep(Design().replace("tread.element_size", 2e-3), speeds="40:120:3")
+    plot = figures.campbell_figure(sweep, harmonics=2)
+    glyphs = [r for r in plot.renderers if isinstance(r, GlyphRenderer)]
+    (image,) = [r for r in glyphs if isinstance(r.glyph, Image)]
+    diagram = campbell(sweep, harmonics=2)
+    np.testing.assert_array_equal(image.data_source.data["image"][0], diagram.level.T)  # rows: frequencies
+    lines = [r.data_source.data["y"] for r in glyphs if isinstance(r.glyph, Line)]
+    np.testing.assert_allclose(lines, [diagram.orders[1], diagram.orders[2]])
+    assert image.glyph.dw == 120 - 40 + 40 and image.glyph.dh == sweep.frequency.values[-1]
+
+
+def test_the_comparison_figure_draws_both_spectra_and_the_band_changes():
+    import numpy as np
+    from bokeh.models import VBar
+
+    from core.sweep import compare
+
+    figures = _figures_module()
+    a, b = (d.replace("tread.element_size", 2e-3) for d in figures.comparison_designs())
+    assert b.tread.pattern == "block-tiebar" and a.tread.pattern == "summer-4rib"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        compared = compare(a, b)
+    top, bottom = figures.comparison_figure(compared).children
+    spectra = [r.data_source.data["y"] for r in top.renderers]
+    np.testing.assert_array_equal(spectra[1], compared.amplitude.sel(design="B", zone="leading").values[1:])
+    (bars,) = [r for r in bottom.renderers if isinstance(r.glyph, VBar)]
+    difference = compared.band_difference.sel(zone="leading").values
+    np.testing.assert_array_equal(bars.data_source.data["top"], difference[np.isfinite(difference)])

@@ -34,6 +34,11 @@ from .plan import make_plan, point_design, roll_group
 SPECTRUM_LINES = 500
 #: How long to try to reach a scheduler address [s].
 CONNECT_TIMEOUT_S = 30.0
+#: The allocator of the local cluster's workers. Dask's nannies set MALLOC_TRIM_THRESHOLD_ to 64 KiB,
+#: which also fixes glibc's mmap threshold at 128 KiB: every large array of a roll became a fresh
+#: mmap of zeroed pages, and a point took twice as long in a worker as in this process
+#: (tests/benchmarks/bench_sweep.py). With these, arrays up to 64 MiB come from the heap again.
+WORKER_ENVIRONMENT = {"MALLOC_MMAP_THRESHOLD_": 64 * 2**20, "MALLOC_TRIM_THRESHOLD_": 128 * 2**20}
 
 
 def sweep_options(base, metrics=None, zone="leading", bands=True, spectra=False, frequency_step=None):
@@ -227,7 +232,7 @@ def _execute(tasks, body, files, options, client, workers, scheduler, cancel):
     if client is not None:
         yield from _on_client(client, tasks, body, files, options, cancel)
         return
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     if scheduler is not None:
         try:
@@ -241,9 +246,19 @@ def _execute(tasks, body, files, options, client, workers, scheduler, cancel):
     if n_workers < 1:
         raise TreadexError(f"workers: must be at least 1, got {workers}")
     n_workers = min(n_workers, len(tasks))
-    with LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                      host="127.0.0.1") as cluster, Client(cluster) as local:
+    with local_cluster(n_workers) as cluster, Client(cluster) as local:
         yield from _on_client(local, tasks, body, files, options, cancel)
+
+
+def local_cluster(n_workers):
+    """A ``LocalCluster`` of ``n_workers`` single-threaded processes on 127.0.0.1 (see :data:`WORKER_ENVIRONMENT`)."""
+    import dask
+    from distributed import LocalCluster
+
+    environment = {**dask.config.get("distributed.nanny.pre-spawn-environ", {}), **WORKER_ENVIRONMENT}
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": environment}):  # read when the nannies spawn
+        return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                            host="127.0.0.1")
 
 
 def _on_client(client, tasks, body, files, options, cancel):

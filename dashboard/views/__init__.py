@@ -10,6 +10,7 @@ shown does no work (:class:`~dashboard.views.base.TabView`).
 """
 
 from .base import TabView
+from .compare import CompareView
 from .dynamics import DynamicsView
 from .footprint import FootprintView
 from .histories import HistoryView
@@ -19,7 +20,8 @@ from .regions import RegionTable
 from .report import ReportView
 from .spectra import SpectraView
 from .status import status_html
+from .sweep import SweepView
 from .tread import TreadView
 
-__all__ = ["DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "PitchView", "RegionTable", "ReportView",
-           "SpectraView", "TabView", "TreadView", "status_html"]
+__all__ = ["CompareView", "DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "PitchView", "RegionTable",
+           "ReportView", "SpectraView", "SweepView", "TabView", "TreadView", "status_html"]

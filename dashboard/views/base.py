@@ -25,11 +25,13 @@ class TabView(Viewer):
     selected_region = param.Parameter(default=None, precedence=-1, doc="The picked groove region, as last shown.")
     mechanics_result = param.Parameter(default=None, precedence=-1, doc="The FE results, as last shown.")
     units = param.String(default="SI", precedence=-1, doc="The unit system, as last shown.")
+    baseline = param.Parameter(default=None, precedence=-1, doc="The pinned baseline design, as last shown.")
 
     #: True if every figure of the tab updates in place (no HoloViews redraw, see live_plot).
     updates_in_place = False
 
-    _followed = ("design", "simulation", "run", "tread_result", "footprint_result", "selected_region", "mechanics_result", "units")
+    _followed = ("design", "simulation", "run", "tread_result", "footprint_result", "selected_region", "mechanics_result",
+                 "units", "baseline")
 
     def _follow(self, state):
         """Take the state's results now, and later whenever they change while the tab shows."""

@@ -8,7 +8,6 @@ at the next report. *Apply to design* makes the best sequence the design's
 1/3-octave levels of the design before and after.
 """
 
-import threading
 
 import holoviews as hv
 import numpy as np
@@ -24,6 +23,7 @@ from core.tread.pitch_search import Objective, exhaustive_search, tabu_search
 
 from .. import units as du
 from ..literal import markdown_text
+from ..background import BackgroundJob
 from .base import TabView
 
 #: Colour (and its name, for the strip's title) of each pitch size, in ascending order of ratio.
@@ -75,8 +75,7 @@ class PitchView(TabView):
         self.form = PitchRulesForm()
         self._follow(state)
         self._progress = {}
-        self._cancel = threading.Event()
-        self._poll = None
+        self.job = BackgroundJob("treadex-pitch-search")
         self._sizes = ""
         self._analysed = (None, None)  # (design, its analysis)
         self.optimise_button = pn.widgets.Button(label="Optimise", color="primary", css_classes=["w-pitch-optimise"])
@@ -86,7 +85,7 @@ class PitchView(TabView):
         self.optimise_button.on_click(lambda event: self.optimise())
         self.param.watch(lambda event: self._enable(), "design")
         self._enable()
-        self.cancel_button.on_click(lambda event: self._cancel.set())
+        self.cancel_button.on_click(lambda event: self.job.cancelled.set())
         self.apply_button.on_click(lambda event: self.apply())
         self.bar = pn.indicators.Progress(value=0, max=1, sizing_mode="stretch_width", bar_color="primary")
         self.live = pn.pane.Markdown("", css_classes=["w-pitch-live"], sizing_mode="stretch_width")
@@ -218,21 +217,13 @@ class PitchView(TabView):
             return self.state.reject(f"pitch: {exc}")
         restarts, iterations, seed = self.form.restarts, self.form.iterations, self.form.seed
         self._sizes = rules.sizes
-        self._cancel.clear()
         self._progress = {"done": 0, "total": restarts * iterations, "best": None, "live": None, "sequence": None,
                           "error": None, "finished": False}
         self.searching, self.best_sequence = True, ""
         self.optimise_button.disabled, self.cancel_button.disabled, self.apply_button.disabled = True, False, True
         self.bar.max, self.bar.value = restarts * iterations, 0
         exact = sequence_count(rules) <= ENUMERATION_LIMIT
-        worker = threading.Thread(target=self._search, args=(rules, objective, restarts, iterations, seed, exact),
-                                  daemon=True, name="treadex-pitch-search")
-        worker.start()
-        if pn.state.curdoc is not None and pn.state.curdoc.session_context is not None:
-            self._poll = pn.state.add_periodic_callback(self._report, period=250)
-        else:  # no server: wait for the search here (scripts and tests)
-            worker.join()
-            self._report()
+        self.job.start(lambda: self._search(rules, objective, restarts, iterations, seed, exact), self._report)
         return True
 
     def _search(self, rules, objective, restarts, iterations, seed, exact):
@@ -247,13 +238,13 @@ class PitchView(TabView):
                     progress["done"] = restart * iterations + iteration
                     if progress["live"] is None or best < progress["live"]:
                         progress["live"] = best
-                    return self._cancel.is_set()
+                    return self.job.cancelled.is_set()
 
                 codes, value, _, _ = tabu_search(rules, objective, seed, restart, iterations, progress=report)
                 if progress["best"] is None or value < progress["best"] - 1e-15:
                     progress.update(best=value, sequence=codes)
                 progress["done"] = (restart + 1) * iterations
-                if self._cancel.is_set():
+                if self.job.cancelled.is_set():
                     break
         except TreadexError as exc:
             progress["error"] = str(exc)
@@ -266,13 +257,11 @@ class PitchView(TabView):
         found = [value for value in (progress["best"], progress["live"]) if value is not None]
         if found:  # the best of the finished restarts and of the one running
             best = min(found)
-            cancelled = " (cancelled)" if self._cancel.is_set() else ""
+            cancelled = " (cancelled)" if self.job.cancelled.is_set() else ""
             self.live.object = f"Best objective **{best:.4f}**{cancelled}"
         if not progress["finished"]:
             return
-        if self._poll is not None:
-            self._poll.stop()
-            self._poll = None
+        self.job.done()
         self.searching = False
         self.cancel_button.disabled = True
         self._enable()
@@ -297,10 +286,7 @@ class PitchView(TabView):
 
     def cancel(self):
         """Stop a running search (the session is ending)."""
-        self._cancel.set()
-        if self._poll is not None:
-            self._poll.stop()
-            self._poll = None
+        self.job.cancel()
 
     def __panel__(self):
         return self._layout

@@ -1,4 +1,4 @@
-"""The Report tab: where the HTML report comes from, and the validation notes of the current run."""
+"""The Report tab: where the HTML report comes from, what it compares with, and the validation notes of the run."""
 
 import panel as pn
 
@@ -6,7 +6,7 @@ from .base import TabView
 
 
 class ReportView(TabView):
-    """Where the report comes from, and the validation notes of the current run."""
+    """Where the report comes from, what it compares with, and the validation notes of the current run."""
 
     def __init__(self, state, **params):
         super().__init__(**params)
@@ -23,8 +23,15 @@ class ReportView(TabView):
         def notes(simulation):
             return "<h4>Validation notes</h4>" + validation_notes(simulation)
 
-        self._layout = pn.Column(intro, self._text(pn.pane.HTML, notes, self.param.simulation,
-                                                   sizing_mode="stretch_width"),
+        def compared(baseline):
+            if baseline is None:
+                return "The report compares with a baseline once one is pinned (*Compare* tab)."
+            return ("The report has a **Compared with** section: this design (B) against the baseline pinned on the "
+                    "*Compare* tab (A), its changed fields, metrics and 1/3-octave level changes.")
+
+        self._layout = pn.Column(intro, self._text(pn.pane.Markdown, compared, self.param.baseline,
+                                                   sizing_mode="stretch_width", css_classes=["w-report-baseline"]),
+                                 self._text(pn.pane.HTML, notes, self.param.simulation, sizing_mode="stretch_width"),
                                  sizing_mode="stretch_width")
 
     def __panel__(self):

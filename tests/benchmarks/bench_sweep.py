@@ -5,7 +5,7 @@ Printed (the design: the library's summer-4rib on a random road at 1 mm, 4000 N,
 * ``seed_sweep``: 16-point road-seed sweeps on a LocalCluster of 1 worker and of 2
   workers (clusters started before the clock runs; their start is printed apart): the
   first sweep on fresh workers (cold: each worker analyses the tread image once) and
-  the median of two more (warm, other seeds), and the speed-ups of 2 over 1 (aim: at
+  the median of three more (warm, other seeds), and the speed-ups of 2 over 1 (aim: at
   least 1.7);
 * ``overhead``: 16 other designs simulated one after another in this process with
   ``simulate`` (the tread analysed already, as on a warm worker), alone and with the
@@ -34,7 +34,7 @@ from core.design import Design  # noqa: E402
 from core.simulation import simulate  # noqa: E402
 from core.sweep import run_sweep  # noqa: E402
 from core.sweep.metrics import point_metrics  # noqa: E402
-from core.sweep.run import sweep_options  # noqa: E402
+from core.sweep.run import local_cluster, sweep_options  # noqa: E402
 
 
 def timed(function):
@@ -50,16 +50,15 @@ def _warm_up():
     import core.sweep.metrics  # noqa: F401
 
 
-def on_cluster(base, points, workers, repeats=3):
+def on_cluster(base, points, workers, repeats=4):
     """Cluster start [s], and the wall times [s] of ``repeats`` sweeps of ``points`` road seeds (other seeds each time).
 
     The first sweep is cold (each worker analyses the tread image once), the others warm.
     """
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     started = time.perf_counter()
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                      host="127.0.0.1") as cluster, Client(cluster) as client:
+    with local_cluster(workers) as cluster, Client(cluster) as client:
         client.run(_warm_up)  # the workers import what a point needs before the clock runs, as this process has
         start_s = time.perf_counter() - started
         walls, datasets = [], []
@@ -96,9 +95,9 @@ def main():
                          "cluster_start_s": [round(start1, 2), round(start2, 2)]}
 
     designs = [base.replace("road.seed", seed) for seed in range(1001, 1001 + args.points)]
-    simulate(base)  # warm: the tread analysed, as on a warm worker
-    direct, _ = timed(lambda: [simulate(d) for d in designs])
     options = sweep_options(base)
+    point_metrics(simulate(base), options["metrics"], options["zone"], options["centres"])  # warm, as a worker is
+    direct, _ = timed(lambda: [simulate(d) for d in designs])
     designs = [base.replace("road.seed", seed) for seed in range(2001, 2001 + args.points)]
     figures, _ = timed(lambda: [point_metrics(simulate(d), options["metrics"], options["zone"], options["centres"])
                                 for d in designs])
@@ -121,7 +120,7 @@ def main():
     print(f"{out['date']}, {out['machine']}, {args.points} points at {args.element_mm:g} mm")
     print(f"seed sweep, cold (the workers' first): 1 worker {s['workers_1_cold_s']} s, 2 workers "
           f"{s['workers_2_cold_s']} s, speed-up {s['cold_speed_up']}")
-    print(f"seed sweep, warm (median of 2): 1 worker {s['workers_1_warm_s']} s, 2 workers {s['workers_2_warm_s']} s, "
+    print(f"seed sweep, warm (median of 3): 1 worker {s['workers_1_warm_s']} s, 2 workers {s['workers_2_warm_s']} s, "
           f"speed-up {s['warm_speed_up']} (aim >= 1.7); cluster start {s['cluster_start_s']} s")
     print(f"overhead: simulate {o['direct_per_point_s']} s/point, simulate and the sweep's figures "
           f"{o['direct_with_figures_per_point_s']} s/point, sweep on 1 worker {o['sweep_per_point_s']} s/point: "

@@ -132,3 +132,71 @@ def test_the_offline_checks_find_what_they_look_for():
             '<script src="//cdn.example/a.js"></script><img src=data:image/png;base64,AA>')
     assert remaining_cdn_links(page) == ["https://cdn.holoviz.org/panel/1.9.0/dist/css/nothing.css"]
     assert len(external_tags(page)) == 2
+
+
+# ---------------------------------------------------------------------- compared with a baseline (issue 16)
+def _bars_of(layout):
+    import holoviews as hv
+    import panel as pn
+
+    return [p.object for p in layout.select(pn.pane.HoloViews) if isinstance(p.object, hv.Bars)
+            and p.object.opts.get().kwargs["title"].startswith("1/3-octave level change B − A")]
+
+
+@pytest.fixture(scope="module")
+def baseline(simulation):
+    """The report's design at another load and road seed: A of the comparison, the report's design B."""
+    return simulation.design.replace({"operating.load": 3000.0, "road.seed": 2})
+
+
+def test_a_report_without_a_baseline_compares_with_nothing(simulation, text):
+    assert "Compared with" not in text
+    assert _bars_of(build_report(simulation)) == []
+
+
+def test_a_baseline_gives_the_compared_with_section_of_core_compare(simulation, baseline):
+    from core.sweep import compare
+
+    layout = build_report(simulation, baseline=baseline)
+    panes = _html_of(layout)
+    assert "<h2>Compared with</h2>" in panes and baseline.key in panes and simulation.design.key in panes
+    assert panes.index("<h2>Validation notes</h2>") < panes.index("<h2>Compared with</h2>")
+    # the changed fields, A then B, in the design's display units
+    assert "<tr><th>road.seed</th><td>2</td><td>1</td></tr>" in panes
+    assert "<tr><th>operating.load</th><td>3000 N</td><td>4000 N</td></tr>" in panes
+    expected = compare(baseline, simulation.design)
+    a, b = expected["pitch_tone_level"].values
+    change = float(expected["pitch_tone_level_change"])
+    assert change == pytest.approx(b - a) and abs(change) > 0.01  # another road: another pitch tone
+    assert (f"<tr><th>pitch_tone_level</th><td>dB re 1 N</td><td>{a:.6g}</td><td>{b:.6g}</td>"
+            f"<td>{change:+.4g}</td></tr>") in panes
+    [bars] = _bars_of(layout)
+    difference = expected["band_difference"].sel(zone="leading").values
+    assert bars.dimension_values(1) == pytest.approx(difference, rel=1e-12, nan_ok=True)  # NaN: an empty band
+    assert bars.dimension_values(0).tolist() == [f"{c:g}" for c in expected["band"].values]
+    assert np.nanmax(np.abs(difference)) > 0.1  # the seed changes the levels: the bars are not all zero
+
+
+def test_the_compared_report_file_is_self_contained_and_escapes_the_file_names(evil, tmp_path):
+    baseline = Design().replace({"tread.element_size": 2e-3, "road.kind": "smooth"})  # four ribs, the evil tread three
+    path = tmp_path / "compared.html"
+    assert write_report(path, evil, title="compared", baseline=baseline) == []
+    page = path.read_text(encoding="utf-8")
+    assert remaining_cdn_links(page) == [] and external_tags(page) == []
+    assert "Compared with" in page and "Changed fields" in page
+    assert EVIL not in page and "<script>alert" not in page
+    panes = _html_of(build_report(evil, baseline=baseline))
+    assert "<tr><th>tread.saved</th><td>—</td><td>&lt;script&gt;alert(1)&lt;/script&gt;.npz</td></tr>" in panes
+
+
+def test_the_apps_report_download_compares_with_the_pinned_baseline():
+    from dashboard.sidebar import ProjectPanel
+    from dashboard.state import AppState
+
+    state = AppState(design=Design().replace({"tread.element_size": 2e-3, "road.kind": "smooth"}))
+    panel = ProjectPanel(state)
+    assert "Compared with" not in panel._report_bytes().getvalue().decode("utf-8")
+    state.pin_baseline()
+    state.operating.load = 5000.0
+    page = panel._report_bytes().getvalue().decode("utf-8")
+    assert "Compared with" in page and "operating.load" in page

@@ -13,7 +13,8 @@ pytestmark = pytest.mark.filterwarnings(
 SIZES = [(1366, 768), (1920, 1080)]
 #: Each tab and what shows once it has drawn: a plot's title start, or a text.
 TABS = {"Tread": "Tread image", "Footprint": "P at step", "Time histories": "Zone and probe",
-        "Spectra": "Amplitude spectrum", "Pitch sequence": "Order coefficients", "Tread dynamics": "text:Wave speed C",
+        "Spectra": "Amplitude spectrum", "Pitch sequence": "Order coefficients", "Sweep": "Run a sweep",
+        "Tread dynamics": "text:Wave speed C",
         "Tread mechanics": "FRF phase",
         "Report": "text:Validation notes"}
 
