@@ -4,10 +4,10 @@ A :class:`Design` holds, in SI, the tread source (a library pattern, or image by
 with their SHA-256) with its segmentation, annotations and pitch layout; the
 footprint (parametric, or a measured map's bytes); the road (a generator with its
 parameters and seed, or a height file's bytes) and how its heights become the
-texture pressure R; the operating point; the compound; the analysis options; and
-the tread section of the FE mechanics. :func:`core.simulation.simulate` is the one
-path from a design to its result, so the same design gives the same numbers in the
-app, the command line, the report and scripts.
+texture pressure R (a Winkler bedding or an elastic half-space); the operating
+point; the compound; the analysis options; and the tread section of the FE mechanics.
+:func:`core.simulation.simulate` is the one path from a design to its result, so the
+same design gives the same numbers in the app, the command line, the report and scripts.
 
 ``Design.to_json()`` / ``Design.from_json()`` *is* the ``.treadex.json`` project
 format (version 2; version 1 files, written by the app before designs existed,
@@ -43,6 +43,7 @@ from .embedded import EmbeddedFile
 from .errors import TreadexError, describe
 from .jsonfile import parse_json
 from .mechanics.section import TreadSection
+from .road.halfspace import DEFAULT_POISSON
 from .road.pressure import DEFAULT_PERCENTILE
 from .rolling.run import TreadCompound
 from .tread.image import CLEANUP_AREA
@@ -75,6 +76,8 @@ ROAD_KINDS = {
     "aggregate": ("mpd", "seed", "stone_size", "coverage"),
     "file": ("file", "file_spacing", "file_lateral_spacing", "file_unit"),
 }
+#: How the road heights become the texture pressure R (:mod:`core.road.pressure`, :mod:`core.road.halfspace`).
+CONTACT_MODELS = ("winkler", "halfspace")
 #: How the tread band's circumference is found.
 BANDS = ("tire_size", "circumference", "image")
 LONGITUDINAL_PROFILES = ("uniform", "parabolic", "power", "half-sine", "trapezoid")
@@ -304,6 +307,13 @@ class RoadDesign(Section):
                                doc="Winkler bedding stiffness k (None: E/h of the compound).")
     reference_percentile: float = setting(DEFAULT_PERCENTILE, "%", low=0.0, high=100.0,
                                           doc="Percentile of the heights under the patch taken as h_ref.")
+    contact: str = setting("winkler", kind=str, choices=CONTACT_MODELS,
+                           doc="How the heights become R: a Winkler bedding, or an elastic half-space (Tamaas).")
+    poisson: float = setting(DEFAULT_POISSON, low=0.0, high=0.5, low_open=True, high_open=True,
+                             doc="Half-space: Poisson's ratio of the tread rubber (E* = E/(1 - nu^2)).")
+    contact_element_size: float = setting(None, "m", low=0.0, low_open=True, high=0.05, optional=True,
+                                          doc="Half-space: largest cell of the contact grid, at most the element "
+                                              "size (None: the element size).")
 
     def _check(self):
         if self.kind == "file" and self.file is None:
@@ -312,6 +322,23 @@ class RoadDesign(Section):
     def relevant(self):
         """The settings this road kind reads (a stage's cache key holds only these)."""
         return {name: encode(getattr(self, name), False) for name in ("kind", *ROAD_KINDS[self.kind])}
+
+    def contact_settings(self):
+        """The settings the contact model reads: ``{"contact": "winkler"}``, or the half-space's three.
+
+        The Winkler bedding's own settings (stiffness, percentile) are keyed
+        separately; Poisson's ratio and the contact grid count only for the half-space.
+
+        Examples
+        --------
+        >>> RoadDesign().contact_settings()
+        {'contact': 'winkler'}
+        >>> RoadDesign(contact="halfspace").contact_settings()
+        {'contact': 'halfspace', 'poisson': 0.49, 'contact_element_size': None}
+        """
+        if self.contact == "winkler":
+            return {"contact": "winkler"}
+        return {"contact": self.contact, "poisson": self.poisson, "contact_element_size": self.contact_element_size}
 
 
 @dataclass(frozen=True)
@@ -529,7 +556,7 @@ class Design:
         >>> Design().replace("road.colour", 1)
         Traceback (most recent call last):
         ...
-        core.errors.TreadexError: road.colour: unknown setting; valid: kind, mpd, seed, wavelength, amplitude, direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit, stiffness, reference_percentile
+        core.errors.TreadexError: road.colour: unknown setting; valid: kind, mpd, seed, wavelength, amplitude, direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit, stiffness, reference_percentile, contact, poisson, contact_element_size
         """
         if value is not dataclasses.MISSING:
             changes = {changes: value}

@@ -6,7 +6,12 @@ The stages run in the pipeline's order, each cached in the process's shared
 1. tread: the image (or library pattern) → T, IT and the groove regions;
 2. footprint: G on the tread's element grid;
 3. road: the heights over :func:`~core.rolling.run.road_extent`, the one rule for
-   how much road a run needs;
+   how much road a run needs (with the half-space on a finer contact grid: built on
+   that grid, and the elements hold its averages);
+3b. contact, with ``road.contact == "halfspace"`` only: the half-space R of the whole
+   road strip, solved once (:func:`core.road.halfspace.halfspace_road_pressure`) and
+   windowed per step by the roll, keyed on the road, the contact settings, the
+   compound's modulus and the nominal pressure F_t / A_c;
 4. roll: Eq. 7-8 at every step. The method is quasi-static, so the roll does not
    depend on the speed (for a run given in revolutions or metres): another speed
    re-times the cached roll (:meth:`~core.rolling.run.RollingRun.at_speed`), and a
@@ -79,7 +84,7 @@ class Simulation:
         return self.run.pitch_tone(zone)
 
 
-def simulate(design, cache=None):
+def simulate(design, cache=None, progress=None):
     """Run a design: tread → footprint and road → rolling (Eq. 7-8 at every step).
 
     Parameters
@@ -88,6 +93,9 @@ def simulate(design, cache=None):
         Everything that determines the result.
     cache : core.cache.ResultCache, optional
         Where stage results are kept (default: the process's shared cache).
+    progress : callable, optional
+        ``progress(fraction, message)`` during the long stages (the half-space
+        solve: ``fraction`` in [0, 1] of its segments); informational only.
 
     Returns
     -------
@@ -125,25 +133,49 @@ def simulate(design, cache=None):
         kinematics = rolling_kinematics(operating.speed, pattern.dx, pattern.circumferential_length,
                                         footprint.shape[0], upper_frequency=0.0, **operating.run_length)
     length, width = road_extent(kinematics, footprint.shape[1], pattern.dy)
+    halfspace = design.road.contact == "halfspace"
+    sx, sy = _contact_subdivision(design.road, pattern) if halfspace else (1, 1)
     road_key = canonical_digest({"road": design.road.relevant(), "extent": [length, width],
-                                 "grid": [pattern.dx, pattern.dy]})
+                                 "grid": [pattern.dx / sx, pattern.dy / sy]})
     road = _staged(cache, "road", road_key,
-                   lambda: build_road(design.road, length, width, pattern.dx, pattern.dy), notes)
+                   lambda: build_road(design.road, length, width, pattern.dx / sx, pattern.dy / sy), notes)
+    contact_road, contact_road_key = road, road_key
+    if (sx, sy) != (1, 1):  # built on the contact grid: the elements hold its averages
+        from .road.surface import coarsen_road
+
+        road_key = canonical_digest({"coarsened": contact_road_key, "subdivision": [sx, sy]})
+        road = _staged(cache, "road", road_key, lambda: coarsen_road(contact_road, sx, sy), notes)
+    texture, contact_key = None, None
+    if halfspace:
+        from .road.halfspace import halfspace_road_pressure, nominal_pressure
+
+        p0 = nominal_pressure(operating.load, footprint)
+        contact_key = canonical_digest({"road": contact_road_key, "subdivision": [sx, sy],
+                                        "poisson": design.road.poisson, "modulus": design.compound.modulus,
+                                        "pressure": p0})
+        report = None if progress is None else (
+            lambda k, total, iterations: progress(k / total, f"half-space contact: segment {k + 1} of {total}, "
+                                                             f"{iterations} iterations"))
+        texture = _staged(cache, "contact", contact_key, lambda: halfspace_road_pressure(
+            contact_road.heights, contact_road.dx, contact_road.dy, p0, design.compound.modulus, design.road.poisson,
+            (sx, sy), progress=report), notes)
 
     options = rolling_options(design)
     speed_free = operating.duration is None  # a duration sets the steps through the speed
     tread_side_key = canonical_digest({"tread": tread_key, "footprint": footprint_key, "steps": kinematics.steps,
                                        "analysis": design.analysis.to_dict(embed=False), "start_row": operating.start_row})
+    # R from the bedding's settings, or from the half-space solve (keyed with its own settings)
+    texture_part = {"contact": contact_key} if halfspace else {
+        "bedding": [design.road.stiffness, design.road.reference_percentile]}
     roll_key = canonical_digest({
         "tread_side": tread_side_key, "road": road_key, "load": operating.load, "compound": _plain(design.compound),
-        "bedding": [design.road.stiffness, design.road.reference_percentile],
-        "run_length": operating.run_length, "speed": None if speed_free else operating.speed,
+        **texture_part, "run_length": operating.run_length, "speed": None if speed_free else operating.speed,
     })
 
     def roll():
         previous = cache.peek("tread-side:" + tread_side_key)
         run = simulate_rolling(pattern, footprint, road, operating.load, operating.speed, compound=design.compound,
-                               options=options, previous=previous, **operating.run_length)
+                               options=options, previous=previous, texture=texture, **operating.run_length)
         cache.get("tread-side:" + tread_side_key, lambda: run)
         return run
 
@@ -188,6 +220,16 @@ def _tread_key(design):
     return canonical_digest(body)
 
 
+def _contact_subdivision(road, pattern):
+    """Contact cells per element of the half-space grid; the design's field named in an error."""
+    from .road.halfspace import contact_subdivision
+
+    try:
+        return contact_subdivision(pattern.dx, pattern.dy, road.contact_element_size)
+    except TreadexError as exc:
+        raise TreadexError(f"road.{exc}") from None
+
+
 def _plain(value):
     return {f.name: getattr(value, f.name) for f in dataclasses.fields(value)}
 
@@ -201,12 +243,12 @@ def _check_width(footprint, pattern):
 
 
 def rolling_options(design):
-    """The :class:`~core.rolling.run.RollingOptions` of a design's analysis and road bedding."""
+    """The :class:`~core.rolling.run.RollingOptions` of a design's analysis, road bedding and contact model."""
     a = design.analysis
     return RollingOptions(
         edge_band_fraction=a.edge_band_fraction, lateral_bands=a.lateral_bands, ribs=a.ribs, probes=a.probes,
         start_row=design.operating.start_row, upper_frequency=a.upper_frequency, stiffness=design.road.stiffness,
-        reference_percentile=design.road.reference_percentile,
+        reference_percentile=design.road.reference_percentile, contact=design.road.contact, poisson=design.road.poisson,
     )
 
 

@@ -93,8 +93,10 @@ def design_parameters(design):
     for name in SECTIONS:
         section = design.tread.resolved() if name == "tread" else getattr(design, name)
         fields = dataclasses.fields(section)
-        if name == "road":
-            keep = {"kind", *ROAD_KINDS[section.kind], "stiffness", "reference_percentile"}
+        if name == "road":  # what the road kind and the contact model read
+            contact = {"winkler": ("stiffness", "reference_percentile"),
+                       "halfspace": ("poisson", "contact_element_size")}[section.contact]
+            keep = {"kind", *ROAD_KINDS[section.kind], "contact", *contact}
             fields = [f for f in fields if f.name in keep]
         rows = []
         for f in fields:
@@ -104,6 +106,9 @@ def design_parameters(design):
             si_unit = f.metadata.get("unit", "") if f.metadata else _COMPOUND_UNITS.get(f.name, "")
             if name == "road" and f.name == "stiffness" and value is None:
                 rows.append((f.name, "E/h of the compound", ""))
+                continue
+            if name == "road" and f.name == "contact_element_size" and value is None:
+                rows.append((f.name, "the element size", ""))
                 continue
             rows.append((f.name, *_text(value, si_unit, units)))
         tables[name] = rows
@@ -146,12 +151,24 @@ def validation_notes(simulation):
         f"Time step {k.time_step * 1e6:.4g} µs (dx / V), {k.steps} steps, resolution {k.frequency_resolution:.3g} Hz.",
         f"Pitch frequency {run.pitch_frequency:.4g} Hz ({run.tread.pitch_count} pitches).",
         *spectral_lines(simulation),
-        f"Bedding stiffness {du.from_si(units, 'stiffness', run.stiffness):.4g} {du.label(units, 'stiffness')}, "
-        f"reference height {du.from_si(units, 'small_length', run.reference_height):.4g} "
-        f"{du.label(units, 'small_length')}.",
+        texture_note(run, units),
     ]
     items += [f"Warning: {n}" for n in simulation.notes]
     return "<ul>" + "".join(f"<li>{html_text(i)}</li>" for i in items) + "</ul>"
+
+
+def texture_note(run, units):
+    """How the road heights became R: the Winkler bedding's stiffness and h_ref, or the half-space solve's figures."""
+    if run.contact == "halfspace":
+        t = run.texture
+        return (f"Texture pressure R from an elastic half-space (E* = {du.from_si(units, 'modulus', t.effective_modulus):.4g} "
+                f"{du.label(units, 'modulus')}, ν = {t.poisson:g}) at the nominal pressure "
+                f"{du.from_si(units, 'pressure', t.nominal_pressure):.4g} {du.label(units, 'pressure')}: "
+                f"{t.contact_fraction:.1%} of the road in contact, {t.iterations} iterations in {t.segments} "
+                f"solve(s), {t.solve_s:.3g} s.")
+    return (f"Bedding stiffness {du.from_si(units, 'stiffness', run.stiffness):.4g} {du.label(units, 'stiffness')}, "
+            f"reference height {du.from_si(units, 'small_length', run.reference_height):.4g} "
+            f"{du.label(units, 'small_length')}.")
 
 
 def field_text(path, value, units):

@@ -25,6 +25,38 @@ def positive(text):
     return value
 
 
+class _Progress:
+    """One status line on a terminal, rewritten in place (``\\r``) and cleared by :meth:`close`."""
+
+    def __init__(self, command, describe, stream):
+        self.command, self.describe, self.stream, self.width = command, describe, stream, 0
+
+    def __call__(self, *args):
+        text = f"{self.command}: {self.describe(*args)}"
+        self.stream.write("\r" + text.ljust(self.width))
+        self.stream.flush()
+        self.width = len(text)
+
+    def close(self):
+        if self.width:
+            self.stream.write("\r" + " " * self.width + "\r")
+            self.stream.flush()
+            self.width = 0
+
+
+def tty_progress(command, describe, stream=None):
+    """A progress callback that shows ``describe(*args)`` on stderr, or None when stderr is not a terminal.
+
+    Files, pipes and the tests see no progress: only the results and the one-line
+    errors are printed there.
+    """
+    stream = sys.stderr if stream is None else stream
+    isatty = getattr(stream, "isatty", None)
+    if isatty is None or not isatty():
+        return None
+    return _Progress(command, describe, stream)
+
+
 def bounded_int(low, high):
     """argparse type: a whole number in [low, high]."""
     def parse(text):

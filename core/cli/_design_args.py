@@ -131,6 +131,15 @@ BEDDING = (
             f"the patch, [0, 100] ({DEFAULT})"),
 )
 
+CONTACT = (
+    Setting("contact", "contact", "texture pressure R from: winkler (a bedding, R = k*max(h - h_ref, 0)) or "
+            f"halfspace (an elastic half-space pressed on the road, solved with Tamaas) ({DEFAULT})", type=str,
+            metavar="MODEL"),
+    Setting("poisson", "poisson", f"half-space: Poisson's ratio of the tread rubber, (0, 0.5) ({DEFAULT})"),
+    Setting("contact-element-mm", "contact_element_size", "half-space: largest cell of the contact grid [mm], at "
+            "most the element size; a finer grid builds the road on it (default: the element size)", MM, "mm", P),
+)
+
 COMPOUND = (
     Setting("tread-modulus-mpa", "modulus", f"tread modulus E [MPa] ({DEFAULT}: the paper's 520 psi)",
             MEGAPASCAL, "MPa", P),
@@ -194,8 +203,9 @@ def add_road_options(parser, prefix=""):
 
 
 def add_bedding_options(parser, density=True):
-    """The bedding (``--stiffness``, ``--reference-percentile``) and compound options."""
+    """The bedding (``--stiffness``, ``--reference-percentile``), contact model and compound options."""
     _add(parser, BEDDING, "", "road")
+    _add(parser, CONTACT, "", "road")
     _add(parser, COMPOUND if density else tuple(s for s in COMPOUND if s.field != "density"), "", "compound")
 
 
@@ -205,7 +215,7 @@ def add_design_options(parser):
     add_footprint_options(parser.add_argument_group("footprint (as in `treadex footprint`, prefixed --patch-)"),
                           "patch-")
     add_road_options(parser.add_argument_group("road (as in `treadex road`, prefixed --road-)"), "road-")
-    add_bedding_options(parser.add_argument_group("compound and bedding"))
+    add_bedding_options(parser.add_argument_group("compound, bedding and contact model"))
     run = parser.add_argument_group("operating point and analysis")
     run.add_argument("--project", metavar="FILE.treadex.json",
                      help="start from this project (saved by the app or `treadex design`); the options given "
@@ -384,12 +394,18 @@ def footprint_from_args(args, base=None, prefix=""):
 
 
 def road_from_args(args, base=None, prefix=""):
-    """The :class:`~core.design.RoadDesign` of the road and bedding options (over ``base``, default the design's)."""
+    """The :class:`~core.design.RoadDesign` of the road, bedding and contact options (over ``base``, default the
+    design's)."""
     from ..design import RoadDesign
 
     base = RoadDesign() if base is None else base
-    changes = _given(args, ROAD, prefix, RoadDesign) | _given(args, BEDDING, "", RoadDesign)
+    contact = _given(args, CONTACT, "", RoadDesign)
+    changes = _given(args, ROAD, prefix, RoadDesign) | _given(args, BEDDING, "", RoadDesign) | contact
     flag = lambda stem: f"--{prefix}{stem}"  # noqa: E731 - the option's name as the user typed it
+    if changes.get("contact", base.contact) == "winkler":
+        for s in CONTACT[1:]:
+            if s.field in contact:
+                raise TreadexError(f"--{s.stem}: is used only by --contact halfspace (the contact model is winkler)")
     kind = changes.get("kind", base.kind)
     file_path = getattr(args, _dest(prefix, "file"))
     if file_path:

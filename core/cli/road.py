@@ -2,16 +2,21 @@
 
 The options build the road of a design (:class:`~core.design.RoadDesign`, the
 ``--road-…`` options of ``treadex roll``) and :func:`core.simulation.build_road`
-lays it on the ``--element-mm`` grid.
+lays it on the ``--element-mm`` grid (on the finer contact grid of
+``--contact halfspace --contact-element-mm``, the elements holding its averages).
+R comes from the Winkler bedding and, with ``--contact halfspace``, from the
+elastic half-space too, so the two stand side by side.
 """
 
 import sys
+import time
 import warnings
 
 import numpy as np
 
+from ..errors import TreadexError
 from ..units import MILLIMETRE
-from ._common import DesignHelpFormatter, add_json_option, emit_json, positive
+from ._common import DesignHelpFormatter, add_json_option, emit_json, positive, tty_progress
 from ._design_args import add_bedding_options, add_road_options, compound_from_args, road_from_args
 
 EPILOG = """examples:
@@ -19,6 +24,7 @@ EPILOG = """examples:
   treadex road --kind sine --wavelength-mm 10 --amplitude-mm 0.5 --length-m 1
   treadex road --kind aggregate --stone-mm 10 --coverage 0.7 --mpd-mm 1.2 --out chip.npy
   treadex road --kind file --file chip.npy --file-dx-mm 0.5 --load 4000
+  treadex road --kind random --mpd-mm 0.8 --length-m 1 --contact halfspace --pressure-kpa 190 --json
 """
 
 MM = MILLIMETRE
@@ -31,8 +37,9 @@ def register(subparsers):
         "road",
         help="road height field, ISO 13473 texture statistics and texture pressure R (Eq. 7)",
         description="Generate or read a road height field on the element grid, report MPD, ETD, RMS "
-        "and the 1/3-octave texture spectrum, and the Winkler texture pressure "
-        "R = k*max(h - h_ref, 0) under a patch at the road start.",
+        "and the 1/3-octave texture spectrum, and the texture pressure R under a patch at the road start: "
+        "the Winkler R = k*max(h - h_ref, 0) and, with --contact halfspace, the excess over the nominal "
+        "pressure of an elastic half-space pressed on the road.",
         epilog=EPILOG,
         formatter_class=DesignHelpFormatter,
     )
@@ -50,13 +57,23 @@ def register(subparsers):
     add_bedding_options(texture, density=False)
     texture.add_argument("--load", type=positive, default=None,
                          help="wheel load [N]: solve Eq. 7-8 on a parabolic rectangular patch with T = IT = 1")
+    texture.add_argument("--pressure-kpa", type=positive, default=None,
+                         help="nominal pressure p0 of the half-space solve [kPa] (default: the load, or the "
+                         "design's 4000 N, over the patch's contact area)")
     parser.add_argument("--out", metavar="H.npy", help="write the heights [mm] as .npy (readable with --kind file)")
     add_json_option(parser)
     parser.set_defaults(run=run)
 
 
 def road_of_args(args):
-    """The road design of the options and its surface on the ``--element-mm`` grid."""
+    """The road design of the options, its surface on the ``--element-mm`` grid and on the contact grid.
+
+    The two surfaces are one unless ``--contact halfspace --contact-element-mm`` asks
+    for a finer contact grid: the road is then built on that grid and the elements
+    hold its averages.
+    """
+    from ..road.halfspace import contact_subdivision
+    from ..road.surface import coarsen_road
     from ..simulation import build_road
 
     design = road_from_args(args)
@@ -66,7 +83,15 @@ def road_of_args(args):
         width = DEFAULT_WIDTH if width is None else width
         length = DEFAULT_LENGTH if length is None else length
     dx = args.element_mm * MILLIMETRE
-    return design, build_road(design, length, width, dx, dx, profile_width=DEFAULT_WIDTH)
+    sx = sy = 1
+    if design.contact == "halfspace":
+        try:
+            sx, sy = contact_subdivision(dx, dx, design.contact_element_size)
+        except TreadexError:
+            raise TreadexError(f"--contact-element-mm: {design.contact_element_size / MM:g} mm is larger than the "
+                               f"element (--element-mm {args.element_mm:g}); give at most the element size") from None
+    fine = build_road(design, length, width, dx / sx, dx / sy, profile_width=DEFAULT_WIDTH)
+    return design, coarsen_road(fine, sx, sy), fine
 
 
 def _texture_pressure(args, design, road):
@@ -76,9 +101,62 @@ def _texture_pressure(args, design, road):
     compound = compound_from_args(args)
     patch_width = args.patch_width_mm * MM if args.patch_width_mm else min(0.16, road.width)
     footprint = parametric_footprint(args.patch_length_mm * MM, patch_width, road.dx, road.dy)
+    start = time.perf_counter()
     pressure = patch_road_pressure(footprint, road, 0, design.stiffness, design.reference_percentile,
                                    compound.modulus, compound.depth)
-    return footprint, pressure
+    return footprint, pressure, time.perf_counter() - start
+
+
+def _nominal_pressure(args, footprint):
+    """p0 [Pa]: ``--pressure-kpa``, else the load (``--load`` or the design's) over the patch's contact area."""
+    if args.pressure_kpa is not None:
+        return args.pressure_kpa * 1e3
+    from ..design import OperatingDesign
+
+    return (args.load if args.load is not None else OperatingDesign().load) / footprint.contact_area
+
+
+def _winkler_figures(footprint, pressure, p0, elapsed):
+    """The half-space's figures for the Winkler R at the nominal pressure p0 (uniform patch, T = IT = 1).
+
+    The bedding is in contact everywhere (P = p0 − mean R + R > 0: no gap); its
+    "contact" is where the texture presses beyond h_ref (R > 0).
+    """
+    R = pressure.R[footprint.mask]
+    return {"contact_fraction": float(np.mean(R > 0)),
+            "pressure_max_kpa": (p0 - float(R.mean()) + float(R.max())) / 1e3,
+            "mean_gap_um": 0.0, "solver_iterations": 0, "solve_s": elapsed}
+
+
+def _halfspace_figures(texture):
+    return {"contact_fraction": texture.contact_fraction, "pressure_max_kpa": texture.pressure_max / 1e3,
+            "mean_gap_um": texture.mean_gap * 1e6, "solver_iterations": texture.iterations, "solve_s": texture.solve_s}
+
+
+def _r_figures(footprint, pressure, load):
+    """R's figures over the contact elements and, with a load, Eq. 8's."""
+    R = pressure.R[footprint.mask]
+    texture_load = pressure.texture_load(footprint.element_area)
+    out = {"r_max_kpa": float(R.max()) / 1e3, "r_mean_kpa": float(R.mean()) / 1e3, "texture_load_n": texture_load}
+    if load is not None:
+        from ..road.pressure import texture_excitation
+
+        ones = np.ones(footprint.shape)
+        result = texture_excitation(load, footprint, ones, ones, pressure)
+        out |= {"load_n": load, "p_avg_kpa": result.p_avg / 1e3, "texture_share": texture_load / load}
+    return out
+
+
+def _halfspace_pressure(args, design, fine, footprint, p0):
+    from ..road.halfspace import patch_halfspace_pressure
+
+    compound = compound_from_args(args)
+    progress = tty_progress("treadex road", lambda i: f"half-space contact: {i} iterations")
+    try:
+        return patch_halfspace_pressure(footprint, fine, 0, p0, compound.modulus, design.poisson, progress=progress)
+    finally:
+        if progress is not None:
+            progress.close()
 
 
 def run(args):
@@ -87,14 +165,15 @@ def run(args):
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RoadWarning)
-        design, road = road_of_args(args)  # the design's settings are checked before a long road is built
+        design, road, fine = road_of_args(args)  # the design's settings are checked before a long road is built
     for warning in caught:
         print(f"treadex road: warning: {warning.message}", file=sys.stderr)
     stats = road.statistics()
     spectrum = texture_spectrum(road.heights, road.dx)
-    footprint, pressure = _texture_pressure(args, design, road)
-    texture_load = pressure.texture_load(footprint.element_area)
-    R_contact = pressure.R[footprint.mask]
+    footprint, pressure, winkler_s = _texture_pressure(args, design, road)
+    p0 = _nominal_pressure(args, footprint)
+    winkler = _winkler_figures(footprint, pressure, p0, winkler_s)
+    halfspace = design.contact == "halfspace"
     report = {
         "kind": design.kind,
         "length_m": road.length,
@@ -117,16 +196,25 @@ def run(args):
         "stiffness_n_per_mm3": pressure.stiffness / 1e9,
         "reference_percentile": pressure.percentile,
         "reference_height_mm": pressure.reference_height / MM,
-        "r_max_kpa": float(R_contact.max()) / 1e3,
-        "r_mean_kpa": float(R_contact.mean()) / 1e3,
-        "texture_load_n": texture_load,
+        "contact": design.contact,
+        "nominal_pressure_kpa": p0 / 1e3,
     }
-    if args.load is not None:
-        from ..road.pressure import texture_excitation
+    if not halfspace:
+        report |= winkler | _r_figures(footprint, pressure, args.load)
+    else:
+        from ..errors import TextureOverloadError
 
-        ones = np.ones(footprint.shape)
-        result = texture_excitation(args.load, footprint, ones, ones, pressure)
-        report |= {"load_n": args.load, "p_avg_kpa": result.p_avg / 1e3, "texture_share": texture_load / args.load}
+        texture = _halfspace_pressure(args, design, fine, footprint, p0)
+        report |= {"poisson": texture.poisson, "effective_modulus_mpa": texture.effective_modulus / 1e6,
+                   "contact_element_mm": [texture.contact_cell[0] / MM, texture.contact_cell[1] / MM],
+                   "solver_residual": texture.residual}
+        report |= _halfspace_figures(texture) | _r_figures(footprint, texture, args.load)
+        try:
+            winkler |= _r_figures(footprint, pressure, args.load)
+        except TextureOverloadError:  # the comparison only: the Winkler R alone would carry more than the load
+            winkler |= _r_figures(footprint, pressure, None) | {"load_n": args.load, "p_avg_kpa": None}
+            winkler["texture_share"] = winkler["texture_load_n"] / args.load
+        report["winkler"] = winkler
     if args.out:
         from ..road import save_road_npy
 
@@ -140,10 +228,21 @@ def run(args):
               f"elements of {road.dx / MM:g} mm\n")
     out.write(f"MPD {report['mpd_mm']:.4f} mm   ETD {report['etd_mm']:.4f} mm   RMS {report['rms_mm']:.4f} mm   "
               f"({stats.segments} baselines of 100 mm, ISO 13473-1)\n")
+    w = report["winkler"] if halfspace else report
     out.write(f"R = k*max(h - h_ref, 0): k = {report['stiffness_n_per_mm3']:.4g} N/mm³, h_ref = "
-              f"P{pressure.percentile:g} = {report['reference_height_mm']:+.4f} mm, R max {report['r_max_kpa']:.4g} kPa, "
-              f"carries {texture_load:.4g} N over the {report['patch_mm'][0]:g} x {report['patch_mm'][1]:g} mm patch\n")
+              f"P{pressure.percentile:g} = {report['reference_height_mm']:+.4f} mm, R max {w['r_max_kpa']:.4g} kPa, "
+              f"carries {w['texture_load_n']:.4g} N over the {report['patch_mm'][0]:g} x {report['patch_mm'][1]:g} mm "
+              "patch\n")
+    if halfspace:
+        cell = report["contact_element_mm"]
+        out.write(f"half-space: E* = {report['effective_modulus_mpa']:.4g} MPa (ν {report['poisson']:g}), "
+                  f"p0 = {p0 / 1e3:.4g} kPa on {cell[0]:g} x {cell[1]:g} mm cells: contact "
+                  f"{100 * report['contact_fraction']:.3g} % of the patch (Winkler R > 0: "
+                  f"{100 * w['contact_fraction']:.3g} %), p max {report['pressure_max_kpa']:.4g} kPa (Winkler "
+                  f"{w['pressure_max_kpa']:.4g} kPa), mean gap {report['mean_gap_um']:.4g} µm\n")
+        out.write(f"R = max(p - p0, 0): R max {report['r_max_kpa']:.4g} kPa, carries {report['texture_load_n']:.4g} N; "
+                  f"Tamaas PolonskyKeerRey, {report['solver_iterations']} iterations, {report['solve_s']:.3g} s\n")
     if args.load is not None:
         out.write(f"Eq. 8: P_avg = {report['p_avg_kpa']:.4g} kPa; R carries {100 * report['texture_share']:.3g} % "
-                  f"of the {args.load:g} N load\n")
+                  f"of the {args.load:g} N load" + (" (half-space R)" if halfspace else "") + "\n")
     return 0

@@ -6,7 +6,7 @@ import warnings
 
 from ..errors import TreadexError
 from ..units import NEWTON_PER_CUBIC_MILLIMETRE, unit_system
-from ._common import DesignHelpFormatter, add_json_option, emit_json
+from ._common import DesignHelpFormatter, add_json_option, emit_json, tty_progress
 from ._design_args import add_design_options, design_from_args
 
 EPILOG = """examples:
@@ -70,9 +70,34 @@ def simulate_args(args):
     from ..simulation import simulate
 
     design = design_from_args(args)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # simulate lists every stage's warnings in Simulation.notes
-        return simulate(design)
+    progress = tty_progress(f"treadex {args.command}" if hasattr(args, "command") else "treadex",
+                            lambda fraction, message: message)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # simulate lists every stage's warnings in Simulation.notes
+            return simulate(design, progress=progress)
+    finally:
+        if progress is not None:
+            progress.close()
+
+
+def contact_report(roll, units):
+    """How the run's R was made, as JSON values: the model and, for the half-space, the solve's figures."""
+    texture = roll.texture
+    if texture is None:
+        return {"contact": roll.contact}
+    return {"contact": roll.contact, "halfspace": {
+        "nominal_pressure": units.from_si("pressure", texture.nominal_pressure),
+        "poisson": texture.poisson,
+        "effective_modulus_mpa": texture.effective_modulus / 1e6,
+        "contact_element_mm": [texture.contact_cell[0] * 1e3, texture.contact_cell[1] * 1e3],
+        "contact_fraction": texture.contact_fraction,
+        "pressure_max": units.from_si("pressure", texture.pressure_max),
+        "mean_gap_um": texture.mean_gap * 1e6,
+        "solver_iterations": texture.iterations,
+        "segments": texture.segments,
+        "solve_s": texture.solve_s,
+    }}
 
 
 def spectral_lines(run, force):
@@ -151,8 +176,9 @@ def run(args):
         },
         "cop_x_std": units.from_si("length", float(result.cop_x.std())),
         "length_unit": units.label("length"),
-        "reference_height_mm": roll.reference_height * 1e3,
-        "stiffness_n_per_mm3": roll.stiffness / NEWTON_PER_CUBIC_MILLIMETRE,
+        "reference_height_mm": None if roll.reference_height is None else roll.reference_height * 1e3,
+        "stiffness_n_per_mm3": None if roll.stiffness is None else roll.stiffness / NEWTON_PER_CUBIC_MILLIMETRE,
+        **contact_report(roll, units),
         "warnings": list(simulation.notes),
     }
     if args.json:
@@ -170,5 +196,11 @@ def run(args):
               f"(max equilibrium error {result.equilibrium_error:.2e}); the excitation is in its distribution:\n")
     for name, stats in report["zones"].items():
         out.write(f"  {name:<10} mean {stats['mean']:10.4g} {force}   std {stats['std']:9.4g} {force}\n")
+    if roll.texture is not None:
+        h, pressure = report["halfspace"], units.label("pressure")
+        out.write(f"R from an elastic half-space (Tamaas): E* = {h['effective_modulus_mpa']:.4g} MPa, p0 = "
+                  f"{h['nominal_pressure']:.4g} {pressure}, contact {100 * h['contact_fraction']:.3g} % of the road, "
+                  f"p max {h['pressure_max']:.4g} {pressure}; {h['segments']} segments, {h['solver_iterations']} "
+                  f"iterations, {h['solve_s']:.3g} s\n")
     out.write(f"design key {design.key}\n")
     return 0

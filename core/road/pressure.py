@@ -242,8 +242,9 @@ def texture_excitation(load, footprint, T, IT, pressure):
         Tread pattern matrix [-], shaped like G.
     IT : array_like
         Integer tread pattern [-], 0 or 1.
-    pressure : RoadPressure
-        R from :func:`road_pressure`.
+    pressure : RoadPressure or core.road.halfspace.HalfspacePressure
+        R from :func:`road_pressure` (Winkler) or
+        :func:`~core.road.halfspace.patch_halfspace_pressure` (half-space).
 
     Returns
     -------
@@ -257,6 +258,11 @@ def texture_excitation(load, footprint, T, IT, pressure):
     try:
         return solve_excitation(load, footprint.element_area, footprint.G, T, pressure.R, IT)
     except TextureOverloadError as exc:
+        if not isinstance(pressure, RoadPressure):  # the half-space R: its excess over the nominal pressure
+            raise TextureOverloadError(
+                f"{exc}; to fix: the half-space R was solved at {pressure.nominal_pressure / 1e3:.4g} kPa, "
+                "solve it at the load's own mean pressure (load / contact area), use a smoother road or a larger load"
+            ) from None
         raise TextureOverloadError(
             f"{exc}; to fix: lower the bedding stiffness (k = {pressure.stiffness:.4g} Pa/m = "
             f"{pressure.stiffness / 1e9:.4g} N/mm³, set it or the "

@@ -79,6 +79,46 @@ class RoadSurface:
         return texture_statistics(self.heights, self.dx)
 
 
+def coarsen_road(road, sx, sy):
+    """The road on elements of sx × sy of its cells: each element the mean of its cells [m].
+
+    Heights are area averages, so the mean of a block of cells is the area average
+    over the element. Rows or columns left over at the far end and side (fewer than
+    sx or sy) are dropped. Used when the half-space contact grid is finer than the
+    element grid: the road is built on the contact grid and the elements hold its
+    averages.
+
+    Parameters
+    ----------
+    road : RoadSurface
+        The road on the fine grid.
+    sx, sy : int
+        Cells per element along and across the road [-], ≥ 1.
+
+    Returns
+    -------
+    RoadSurface
+        On elements of sx·dx × sy·dy, with the same parameters and warnings.
+
+    Examples
+    --------
+    >>> fine = RoadSurface(np.arange(16.0).reshape(4, 4) * 1e-3, 0.5e-3, 0.5e-3)
+    >>> coarse = coarsen_road(fine, 2, 2)
+    >>> coarse.shape, coarse.dx, (coarse.heights * 1e3).round(9).tolist()   # [mm]
+    ((2, 2), 0.001, [[2.5, 4.5], [10.5, 12.5]])
+    """
+    sx, sy = int(sx), int(sy)
+    if sx < 1 or sy < 1:
+        raise TreadexError(f"subdivision: expected cells per element >= 1, got {sx} x {sy}")
+    if (sx, sy) == (1, 1):
+        return road
+    rows, cols = road.shape[0] // sx, road.shape[1] // sy
+    if rows == 0 or cols == 0:
+        raise TreadexError(f"road: {road.shape[0]} x {road.shape[1]} cells hold no element of {sx} x {sy} cells")
+    heights = np.asarray(road.heights)[: rows * sx, : cols * sy].reshape(rows, sx, cols, sy).mean(axis=(1, 3))
+    return RoadSurface(heights, road.dx * sx, road.dy * sy, road.parameters, road.warnings)
+
+
 def _grid(length, width, element_size, element_width):
     length = _checks.positive_scalar("length", length, "m")
     width = _checks.positive_scalar("width", width, "m")

@@ -2,8 +2,9 @@
 
 Like pvlib's ModelChain this module only wires the stages together: it checks that
 the grids agree, centres the tread band and the road under the patch, turns the
-road heights into the texture pressure R (Winkler bedding, one reference level
-h_ref for the whole run), builds the standard zones, and calls :func:`core.rolling.roll`.
+road heights into the texture pressure R (a Winkler bedding with one reference level
+h_ref for the whole run, or an elastic half-space solved once over the road strip),
+builds the standard zones, and calls :func:`core.rolling.roll`.
 """
 
 import dataclasses
@@ -15,6 +16,7 @@ import numpy as np
 from .. import _checks, paper
 from ..errors import TextureOverloadError, TreadexError, TreadexWarning
 from .kinematics import RollingKinematics, check_nyquist, rolling_kinematics
+from ..road.halfspace import DEFAULT_POISSON
 from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
 from .engine import RollingInput, roll
 from ..spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
@@ -56,6 +58,8 @@ class RollingOptions:
     upper_frequency: float = 2500.0  #: upper frequency of interest [Hz]
     stiffness: float = None  #: bedding stiffness k [Pa/m]; default E/h of the compound
     reference_percentile: float = DEFAULT_PERCENTILE  #: h_ref percentile of the heights under the patch [%]
+    contact: str = "winkler"  #: how the heights become R: "winkler" or "halfspace"
+    poisson: float = DEFAULT_POISSON  #: half-space: Poisson's ratio ν of the tread rubber [-]
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,11 +71,13 @@ class RollingRun:
     footprint: object
     road: object
     compound: TreadCompound
-    stiffness: float  #: bedding stiffness used [Pa/m]
-    reference_height: float  #: h_ref used [m]
+    stiffness: float  #: bedding stiffness used [Pa/m]; None with the half-space
+    reference_height: float  #: h_ref used [m]; None with the half-space
     lateral_offset: int  #: tread columns left of the patch (centring) [-]
     warnings: tuple = ()  #: what the run warned about (Nyquist, quasi-static limit)
     upper_frequency: float = 2500.0  #: upper frequency of interest the run was checked against [Hz]
+    contact: str = "winkler"  #: the contact model that gave R: "winkler" or "halfspace"
+    texture: object = None  #: the half-space R of the road strip (:class:`~core.road.halfspace.HalfspacePressure`)
 
     @property
     def kinematics(self):
@@ -274,7 +280,7 @@ def standard_zones(footprint, IT_band, options):
 
 def simulate_rolling(
     tread, footprint, road, load, speed, revolutions=None, distance=None, duration=None,
-    compound=None, options=None, previous=None,
+    compound=None, options=None, previous=None, texture=None,
 ):
     """Roll a tread over a road through a footprint: Eq. 7-8 at every step.
 
@@ -299,10 +305,21 @@ def simulate_rolling(
     previous : RollingRun, optional
         An earlier run of the same tread, footprint and zones (on another road, load
         or bedding): its tread-side sums are reused (see :func:`core.rolling.roll`).
+    texture : core.road.halfspace.HalfspacePressure, optional
+        With ``options.contact == "halfspace"``: the half-space R of this road
+        (:func:`~core.road.halfspace.halfspace_road_pressure`, shaped like the road's
+        elements), e.g. solved on a finer contact grid. Default: solved here on the
+        road's own grid at the nominal pressure F_t / A_c.
 
     Returns
     -------
     RollingRun
+
+    Notes
+    -----
+    With the half-space the road strip the run passes over is solved once
+    (:func:`~core.road.halfspace.halfspace_road_pressure`) and its R is windowed per
+    step like the Winkler R: Eq. 7-8 and the engine are the same for both models.
     """
     compound = compound or TreadCompound()
     options = options or RollingOptions()
@@ -324,9 +341,18 @@ def simulate_rolling(
             f"(rolled distance {kinematics.distance:.6g} m + one patch {n * road.dx:.6g} m)"
         )
     heights = road.heights[:rows, road_cols]
-    k = bedding_stiffness(compound.modulus, compound.depth) if options.stiffness is None else options.stiffness
-    h_ref = reference_height(heights, options.reference_percentile)
-    R_road = texture_pressure(heights, k, h_ref)
+    if options.contact == "halfspace":
+        texture = _halfspace_texture(texture, road, rows, load, footprint, compound, options)
+        k = h_ref = None
+        R_road = texture.R[:rows, road_cols]
+    elif options.contact == "winkler":
+        if texture is not None:
+            raise TreadexError("texture: a half-space R is used only with contact 'halfspace' (got 'winkler')")
+        k = bedding_stiffness(compound.modulus, compound.depth) if options.stiffness is None else options.stiffness
+        h_ref = reference_height(heights, options.reference_percentile)
+        R_road = texture_pressure(heights, k, h_ref)
+    else:
+        raise TreadexError(f"contact: {options.contact!r} is not one of winkler, halfspace")
     T_band = np.asarray(tread.T[:, tread_cols], float)
     IT_band = np.asarray(tread.IT[:, tread_cols], float)
     setup = RollingInput(
@@ -337,8 +363,30 @@ def simulate_rolling(
     try:
         result = roll(setup, kinematics, previous=None if previous is None else previous.result)
     except TextureOverloadError as exc:
+        if k is None:
+            message = str(exc).split("; lower the bedding", 1)[0]
+            raise TextureOverloadError(
+                f"{message}; the half-space R (its excess over {texture.nominal_pressure / 1e3:.4g} kPa) carries more "
+                "than the load there: use a smoother road or a larger load") from None
         raise TextureOverloadError(f"{exc} (k = {k / 1e9:.4g} N/mm³, h_ref percentile {options.reference_percentile:g})") from None
     return RollingRun(
         result=result, tread=tread, footprint=footprint, road=road, compound=compound, stiffness=k,
         reference_height=h_ref, lateral_offset=offset, warnings=caught, upper_frequency=options.upper_frequency,
+        contact=options.contact, texture=texture if options.contact == "halfspace" else None,
     )
+
+
+def _halfspace_texture(texture, road, rows, load, footprint, compound, options):
+    """The half-space R of the run: the one given (checked against the road), or solved on the road's grid."""
+    from ..road.halfspace import HalfspacePressure, halfspace_road_pressure, nominal_pressure
+
+    if texture is None:
+        heights = np.asarray(road.heights[:rows])
+        return halfspace_road_pressure(heights, road.dx, road.dy, nominal_pressure(load, footprint),
+                                       compound.modulus, options.poisson)
+    if not isinstance(texture, HalfspacePressure):
+        raise TreadexError(f"texture: expected a HalfspacePressure, got {type(texture).__name__}")
+    if texture.R.shape[0] < rows or texture.R.shape[1] != road.shape[1]:
+        raise TreadexError(f"texture: R of {texture.R.shape[0]} x {texture.R.shape[1]} elements does not cover the "
+                           f"road of the run ({rows} x {road.shape[1]} elements)")
+    return texture

@@ -200,3 +200,21 @@ def test_the_apps_report_download_compares_with_the_pinned_baseline():
     state.operating.load = 5000.0
     page = panel._report_bytes().getvalue().decode("utf-8")
     assert "Compared with" in page and "operating.load" in page
+
+
+def test_a_half_space_run_reports_its_contact_model_not_a_bedding():
+    from core.design import Design
+    from core.simulation import simulate
+    from dashboard.report import design_parameters, validation_notes
+
+    design = Design().replace({"tread.element_size": 2e-3, "operating.revolutions": 0.2, "road.kind": "sine",
+                               "road.wavelength": 8e-3, "road.amplitude": 0.05e-3, "road.contact": "halfspace",
+                               "analysis.upper_frequency": 1500.0})
+    simulation = simulate(design)
+    rows = dict((name, value) for name, value, _ in design_parameters(design)["road"])
+    assert rows["contact"] == "halfspace" and rows["poisson"] == "0.49" and "stiffness" not in rows
+    assert rows["contact_element_size"] == "the element size"
+    notes = validation_notes(simulation)
+    texture = simulation.run.texture
+    assert "Texture pressure R from an elastic half-space" in notes and "Bedding stiffness" not in notes
+    assert f"{texture.iterations} iterations in {texture.segments} solve(s)" in notes
