@@ -44,6 +44,11 @@ def first_line(error):
     return str(error).splitlines()[0] if str(error) else type(error).__name__
 
 
+#: Why the app does not run the half-space contact model (issue 17: its app part is still to come).
+HALFSPACE_REFUSED = ("road.contact: the app runs the Winkler bedding only; the half-space solve takes some 40 s "
+                     "a revolution at 1 mm: run it with treadex roll --project FILE (or --contact halfspace)")
+
+
 class AppState(param.Parameterized):
     """One session's design, its simulation and the actions on them.
 
@@ -148,6 +153,8 @@ class AppState(param.Parameterized):
 
         ``source`` (a file name) starts the message of a refusal.
         """
+        if design.road.contact != "winkler":  # a solve of tens of seconds would hold the server's one thread
+            return self._refuse(TreadexError(HALFSPACE_REFUSED), prefix=f"{source}: " if source else "")
         self.busy = True
         try:
             with warnings.catch_warnings():
