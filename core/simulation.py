@@ -26,6 +26,7 @@ import dataclasses
 import warnings
 from dataclasses import dataclass
 
+from ._warnings import captured
 from .cache import RESULTS
 from .design import Design, canonical_digest, library_image_digest
 from .errors import TreadexError
@@ -84,7 +85,7 @@ class Simulation:
         return self.run.pitch_tone(zone)
 
 
-def simulate(design, cache=None, progress=None):
+def simulate(design, cache=None, progress=None, warn=True):
     """Run a design: tread → footprint and road → rolling (Eq. 7-8 at every step).
 
     Parameters
@@ -96,6 +97,10 @@ def simulate(design, cache=None, progress=None):
     progress : callable, optional
         ``progress(fraction, message)`` during the long stages (the half-space
         solve: ``fraction`` in [0, 1] of its segments); informational only.
+    warn : bool, default True
+        Give the run's warnings again as Python warnings. False keeps them in
+        :attr:`Simulation.notes` only, without touching the warning filters (what a
+        caller in a thread of a server wants: see :mod:`core._warnings`).
 
     Returns
     -------
@@ -128,7 +133,7 @@ def simulate(design, cache=None, progress=None):
                         lambda: build_footprint(design.footprint, pattern.dx, pattern.dy), notes)
 
     operating = design.operating
-    with warnings.catch_warnings():
+    with captured():
         warnings.simplefilter("ignore")  # sizes only: the run checks the sampling and warns
         kinematics = rolling_kinematics(operating.speed, pattern.dx, pattern.circumferential_length,
                                         footprint.shape[0], upper_frequency=0.0, **operating.run_length)
@@ -193,7 +198,7 @@ def simulate(design, cache=None, progress=None):
     unique = {}
     for category, message in notes:
         unique.setdefault(message, category)
-    for message, category in unique.items():
+    for message, category in unique.items() if warn else ():
         warnings.warn(message, category, stacklevel=2)
     return Simulation(design=design, tread=tread, footprint=footprint, road=road, run=run,
                       notes=tuple(sorted(m.splitlines()[0] for m in unique)))
@@ -203,7 +208,7 @@ def _staged(cache, stage, key, build, notes):
     """A stage's value from the cache (or built), adding the warnings it gave to ``notes``."""
 
     def recorded():
-        with warnings.catch_warnings(record=True) as caught:
+        with captured(record=True) as caught:
             warnings.simplefilter("always")
             value = build()
         return value, tuple((w.category, str(w.message)) for w in caught)
@@ -370,7 +375,7 @@ def solve_mechanics(mechanics, cache=None):
     cache = RESULTS if cache is None else cache
 
     def solve():
-        with warnings.catch_warnings(record=True) as caught:
+        with captured(record=True) as caught:
             warnings.simplefilter("always")
             section = mechanics.section
             single = single_block(section, element_size=mechanics.element_size, field=True)

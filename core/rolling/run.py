@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import _checks, paper
+from .._warnings import captured
 from ..errors import TextureOverloadError, TreadexError, TreadexWarning
 from .kinematics import RollingKinematics, check_nyquist, rolling_kinematics
 from ..road.halfspace import DEFAULT_POISSON
@@ -225,7 +226,7 @@ def road_extent(kinematics, patch_columns, element_width):
 
 def _sampling_warnings(kinematics, upper_frequency, compound):
     """Warn about the Nyquist frequency and the quasi-static limit; the messages as a tuple."""
-    with warnings.catch_warnings(record=True) as caught:
+    with captured(record=True) as caught:
         warnings.simplefilter("always", TreadexWarning)
         check_nyquist(kinematics, upper_frequency)
         check_quasi_static(upper_frequency, compound.natural_frequency)

@@ -5,7 +5,6 @@ as a sweep's points do, so a comparison shows the numbers a sweep, the CLI and t
 app show for the same designs.
 """
 
-import warnings
 
 import numpy as np
 import xarray as xr
@@ -56,9 +55,7 @@ def compare(design_a, design_b, zone="leading", metrics=None):
     unknown = [m for m in metrics if m not in SCALARS]
     if unknown:
         raise TreadexError(f"metrics: unknown metric {unknown[0]!r}; valid: {', '.join(SCALARS)}")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # each simulation lists them in its notes
-        simulations = [simulate(d) for d in (design_a, design_b)]
+    simulations = [simulate(d, warn=False) for d in (design_a, design_b)]  # their notes hold the warnings
     upper = max(d.analysis.upper_frequency for d in (design_a, design_b))
     step = min(s.kinematics.frequency_resolution for s in simulations)
     step = min(step, upper / 2)

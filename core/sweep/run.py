@@ -21,10 +21,10 @@ continues a stopped sweep from what the file holds.
 import math
 import os
 import time
-import warnings
 
 from ..design import Design
 from ..errors import TreadexError
+from ..cluster import local_cluster
 from ..simulation import simulate
 from .dataset import NOT_RUN, OK, build_dataset, check_out_path, finished_points, read_dataset, write_dataset
 from .metrics import DEFAULT_METRICS, SCALARS, band_centres, frequency_axis, point_metrics
@@ -34,11 +34,6 @@ from .plan import make_plan, point_design, roll_group
 SPECTRUM_LINES = 500
 #: How long to try to reach a scheduler address [s].
 CONNECT_TIMEOUT_S = 30.0
-#: The allocator of the local cluster's workers. Dask's nannies set MALLOC_TRIM_THRESHOLD_ to 64 KiB,
-#: which also fixes glibc's mmap threshold at 128 KiB: every large array of a roll became a fresh
-#: mmap of zeroed pages, and a point took twice as long in a worker as in this process
-#: (tests/benchmarks/bench_sweep.py). With these, arrays up to 64 MiB come from the heap again.
-WORKER_ENVIRONMENT = {"MALLOC_MMAP_THRESHOLD_": 64 * 2**20, "MALLOC_TRIM_THRESHOLD_": 128 * 2**20}
 
 
 def sweep_options(base, metrics=None, zone="leading", bands=True, spectra=False, frequency_step=None):
@@ -92,9 +87,7 @@ def evaluate_points(body, files, points, options):
     for flat, changes in points:
         try:
             design = base.replace(changes)
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")  # simulate lists them in notes
-                simulation = simulate(design)
+            simulation = simulate(design, warn=False)  # its notes hold the warnings
             figures = point_metrics(simulation, options["metrics"], options["zone"], options["centres"],
                                     options["frequencies"])
             figures.update(status=OK, notes="\n".join(simulation.notes))
@@ -249,16 +242,6 @@ def _execute(tasks, body, files, options, client, workers, scheduler, cancel):
     with local_cluster(n_workers) as cluster, Client(cluster) as local:
         yield from _on_client(local, tasks, body, files, options, cancel)
 
-
-def local_cluster(n_workers):
-    """A ``LocalCluster`` of ``n_workers`` single-threaded processes on 127.0.0.1 (see :data:`WORKER_ENVIRONMENT`)."""
-    import dask
-    from distributed import LocalCluster
-
-    environment = {**dask.config.get("distributed.nanny.pre-spawn-environ", {}), **WORKER_ENVIRONMENT}
-    with dask.config.set({"distributed.nanny.pre-spawn-environ": environment}):  # read when the nannies spawn
-        return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                            host="127.0.0.1")
 
 
 def _on_client(client, tasks, body, files, options, cancel):

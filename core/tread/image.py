@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import _checks
+from .._warnings import captured
 from ..errors import TreadexError, describe
 
 #: Largest accepted image, in pixels (6000 × 6000). Checked on the file header
@@ -129,7 +130,7 @@ def decoded_layout(path):
     from PIL import Image, UnidentifiedImageError
 
     try:
-        with warnings.catch_warnings():
+        with captured():
             warnings.simplefilter("ignore", Image.DecompressionBombWarning)
             with Image.open(path) as image:  # lazy: reads the header only
                 if image.format not in _PILLOW_FORMATS:

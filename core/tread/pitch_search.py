@@ -261,7 +261,9 @@ def _run_restarts(args, restarts, iterations, time_limit, workers, scheduler):
     tasks = [(*args, r, iterations, time_limit) for r in range(restarts)]
     if scheduler is None and (workers == 1 or restarts == 1):
         return [_restart(*task) for task in tasks]
-    from distributed import Client, LocalCluster
+    from distributed import Client
+
+    from ..cluster import local_cluster
 
     if scheduler is not None:
         with Client(scheduler, timeout=30) as client:
@@ -269,6 +271,5 @@ def _run_restarts(args, restarts, iterations, time_limit, workers, scheduler):
     import os
 
     n_workers = min(restarts, int(workers) if workers else (os.cpu_count() or 1))
-    with LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                      host="127.0.0.1") as cluster, Client(cluster) as client:
+    with local_cluster(n_workers) as cluster, Client(cluster) as client:
         return client.gather(client.map(_restart, *zip(*tasks), pure=False))

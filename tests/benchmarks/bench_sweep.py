@@ -34,7 +34,8 @@ from core.design import Design  # noqa: E402
 from core.simulation import simulate  # noqa: E402
 from core.sweep import run_sweep  # noqa: E402
 from core.sweep.metrics import point_metrics  # noqa: E402
-from core.sweep.run import local_cluster, sweep_options  # noqa: E402
+from core.cluster import local_cluster  # noqa: E402
+from core.sweep.run import sweep_options  # noqa: E402
 
 
 def timed(function):

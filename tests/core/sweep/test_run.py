@@ -221,12 +221,3 @@ def test_a_design_travels_without_its_files_bytes_and_is_rebuilt_with_them():
     assert files == {design.tread.image.sha256: data}
     assert design_from_light(body, files) == design
 
-
-def test_the_local_cluster_s_workers_allocate_large_arrays_from_the_heap():
-    from distributed import Client
-
-    from core.sweep.run import WORKER_ENVIRONMENT, local_cluster
-
-    with local_cluster(1) as cluster, Client(cluster) as client:
-        seen = client.run(lambda: {k: __import__("os").environ.get(k) for k in WORKER_ENVIRONMENT})
-    assert list(seen.values()) == [{k: str(v) for k, v in WORKER_ENVIRONMENT.items()}]
