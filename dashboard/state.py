@@ -14,7 +14,6 @@ Nothing here draws; the views read the results.
 """
 
 import contextlib
-import warnings
 
 import param
 
@@ -157,9 +156,7 @@ class AppState(param.Parameterized):
             return self._refuse(TreadexError(HALFSPACE_REFUSED), prefix=f"{source}: " if source else "")
         self.busy = True
         try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")  # simulate gives every stage's warnings again: they are its notes
-                simulation = simulate(design)
+            simulation = simulate(design, warn=False)  # its notes hold the warnings (shown once a session)
         except TreadexError as exc:
             return self._refuse(exc, prefix=f"{source}: " if source else "")
         finally:

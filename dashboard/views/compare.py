@@ -7,7 +7,6 @@ differ, each metric's A, B and B − A, the zone force's spectra overlaid and th
 of its 1/3-octave levels. *Clear baseline* removes it.
 """
 
-import warnings
 
 import holoviews as hv
 import numpy as np
@@ -84,9 +83,7 @@ class CompareView(TabView):
         made = self._compared[1]
         if zone not in made:
             try:
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore")  # the runs' warnings are their notes
-                    made[zone] = compare(baseline, simulation.design, zone=zone)
+                made[zone] = compare(baseline, simulation.design, zone=zone)  # quiet: the runs' notes hold them
             except TreadexError as exc:
                 self.state.reject(f"compare: {exc}")
                 made[zone] = None
