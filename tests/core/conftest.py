@@ -3,9 +3,12 @@
 import pytest
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def dask_scheduler():
-    """A Dask scheduler and two worker processes on 127.0.0.1, as a cluster runs them (started here, ended by PID)."""
+    """A Dask scheduler and two worker processes on 127.0.0.1, as a cluster runs them (started here, ended by PID).
+
+    Module-scoped: the workers' processes end with the module that used them (the FE tests count child processes).
+    """
     import shutil
     import socket
     import subprocess

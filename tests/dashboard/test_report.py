@@ -70,7 +70,7 @@ def test_the_parameters_come_from_the_design(simulation):
     assert rows["tread"]["pattern"] == ("summer-4rib", "")
     assert rows["tread"]["tire_size"] == ("205/55R16", "")  # the library pattern's, as the run uses it
     assert rows["analysis"]["probes"] == ("(10, 20)", "(row, column)")
-    assert set(rows["road"]) == {"kind", "mpd", "seed", "rolloff", "hurst", "stiffness", "reference_percentile"}
+    assert set(rows["road"]) == {"kind", "mpd", "seed", "rolloff", "hurst", "contact", "stiffness", "reference_percentile"}
     us = design_parameters(simulation.design.replace("units", "US"))
     us_rows = {name: (value, unit) for name, value, unit in us["footprint"]}
     assert us_rows["length"] == (f"{0.14 / 0.0254:.6g}", "in")
