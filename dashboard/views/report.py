@@ -25,9 +25,9 @@ class ReportView(TabView):
 
         def compared(baseline):
             if baseline is None:
-                return "The report compares with a baseline once one is pinned (*Compare* tab)."
-            return ("The report has a **Compared with** section: this design (B) against the baseline pinned on the "
-                    "*Compare* tab (A), its changed fields, metrics and 1/3-octave level changes.")
+                return "The report compares with a baseline once one is pinned (the *Compare* part of the *Sweep* tab)."
+            return ("The report has a **Compared with** section: this design (B) against the baseline pinned in the "
+                    "*Compare* part of the *Sweep* tab (A), its changed fields, metrics and 1/3-octave level changes.")
 
         self._layout = pn.Column(intro, self._text(pn.pane.Markdown, compared, self.param.baseline,
                                                    sizing_mode="stretch_width", css_classes=["w-report-baseline"]),
