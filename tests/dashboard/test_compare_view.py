@@ -7,21 +7,14 @@ import holoviews as hv
 import numpy as np
 import pytest
 
-from core.design import Design
 from core.sweep import compare
 from core.units import POUND_FORCE
-from dashboard.state import AppState
 from dashboard.views.compare import CompareView
-
-COARSE = {"tread.element_size": 2e-3}
 
 
 @pytest.fixture
-def view():
-    messages = []
-    state = AppState(notify=messages.append, design=Design().replace(COARSE))
-    state.messages = messages
-    return CompareView(state)
+def view(coarse_state):
+    return CompareView(coarse_state)
 
 
 def _tables(view):

@@ -8,23 +8,16 @@ import holoviews as hv
 import numpy as np
 import pytest
 
-from core.design import Design
 from core.errors import TreadexWarning
 from core.simulation import simulate
 from core.sweep import read_dataset
-from dashboard.state import AppState
 from dashboard.views import sweep as sweep_module
 from dashboard.views.sweep import HARMONICS, SweepView
 
-COARSE = {"tread.element_size": 2e-3}
-
 
 @pytest.fixture
-def view():
-    messages = []
-    state = AppState(notify=messages.append, design=Design().replace(COARSE))
-    state.messages = messages
-    return SweepView(state)
+def view(coarse_state):
+    return SweepView(coarse_state)
 
 
 def _sweep(view, first, values, second=None, second_values=None):

@@ -1,27 +1,13 @@
 """``treadex pitch analyse|optimise``: the figures the issue names, the rules kept, a design improved and written."""
 
-import contextlib
-import io
 import json
-import warnings
 
 import pytest
 
-from core.cli import main
 from core.design import Design
 from core.tread.pitch_design import analyse
 
-
-def run(*argv):
-    """(status, stdout, stderr) of ``treadex argv`` in this process."""
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        try:
-            status = main([str(a) for a in argv])
-        except SystemExit as stop:
-            status = stop.code
-    return status, out.getvalue(), err.getvalue()
+from .in_process import run
 
 
 def test_analyse_prints_the_named_figures():

@@ -1,31 +1,18 @@
 """``treadex sweep``: the JSON figures the issue names, the dataset written, resume, the refusals."""
 
-import contextlib
-import io
 import json
 import warnings
 
 import numpy as np
 import pytest
 
-from core.cli import main
 from core.design import Design
 from core.sweep import read_dataset, run_sweep
 from core.units import KMH
 
+from .in_process import run
+
 COARSE = ("summer-4rib", "--element-mm", "2", "--load-n", "4000")
-
-
-def run(*argv):
-    """(status, stdout, stderr) of ``treadex argv`` in this process."""
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        try:
-            status = main([str(a) for a in argv])
-        except SystemExit as stop:
-            status = stop.code
-    return status, out.getvalue(), err.getvalue()
 
 
 def test_a_speed_sweep_without_a_speed_option_prints_the_named_figures(tmp_path):
