@@ -22,9 +22,9 @@ import math
 import os
 import time
 
+from ..cluster import local_cluster
 from ..design import Design
 from ..errors import TreadexError
-from ..cluster import local_cluster
 from ..simulation import simulate
 from .dataset import NOT_RUN, OK, build_dataset, check_out_path, finished_points, read_dataset, write_dataset
 from .metrics import DEFAULT_METRICS, SCALARS, band_centres, frequency_axis, point_metrics

@@ -181,8 +181,13 @@ def test_the_units_switch_relabels_the_app_and_fetches_nothing_outside(app):
     frame = app.plot_frame("T (Eq. 4-7)")
     assert frame["x"][1] == pytest.approx(160 / 25.4, rel=0.01)  # the image width, now in inches
     app.tab("Footprint")
-    app.page.wait_for_timeout(1500)
-    assert app.plot_frame("P at step")["x"][1] == pytest.approx(app.plot_frame("G (global")["x"][1], rel=1e-6)
+    inches = [None, None]
+    for _ in range(120):  # both maps redrawn in inches (a loaded machine takes longer than a fixed wait)
+        inches = [(app.plot_frame(title) or {"x": [None, None]})["x"][1] for title in ("P at step", "G (global")]
+        if all(x is not None and x < 20 for x in inches):
+            break
+        app.page.wait_for_timeout(250)
+    assert inches[0] == pytest.approx(inches[1], rel=1e-6) and inches[0] == pytest.approx(70 / 25.4, rel=0.02)
     app.set_number("w-operating-speed", 60)  # an mph value, rolled in SI
     app.wait_revision_above(revision)
     assert float(app.attr("peak")) > 0 and app.attr("error") == ""
