@@ -1,7 +1,7 @@
 """Sweep axes: values as typed, unit suffixes to SI with the exact constants, and the refusals."""
 
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from core.design import Design
@@ -13,8 +13,7 @@ from core.units import KMH, MILLIMETRE, POUND_FORCE
 
 @given(st.floats(-1e6, 1e6), st.floats(-1e6, 1e6), st.integers(2, 200))
 def test_a_range_has_k_values_from_a_to_b_evenly(a, b, k):
-    if a == b:
-        return
+    assume(abs(b - a) >= 1e-6)  # narrower ranges cannot hold k distinct floats: refused below
     values = parse_values(f"{a!r}:{b!r}:{k}")
     assert len(values) == k and values[0] == a and values[-1] == pytest.approx(b, rel=1e-12, abs=1e-9)
     steps = [y - x for x, y in zip(values, values[1:])]
@@ -79,6 +78,7 @@ def test_points_that_differ_only_in_speed_share_a_roll_group():
     ("operating.load_n=4k", "'4k' in '4k' is not a number"),
     ("operating.load_n=", "no values given"),
     ("road.seed", "expected PATH=VALUES"),
+    ("operating.load_n=0:5e-324:3", "a value is given twice in '0:5e-324:3'"),  # too narrow for 3 floats
 ])
 def test_bad_axes_are_refused_in_one_line_naming_the_axis(text, message):
     with pytest.raises(TreadexError, match=None) as caught:
