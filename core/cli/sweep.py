@@ -84,7 +84,7 @@ def _base(args, axes):
 
 def run(args):
     from ..sweep import run_sweep
-    from ..sweep.dataset import check_out_path
+    from ..sweep.dataset import check_out_path, failures
 
     if args.out:
         check_out_path(args.out)
@@ -103,7 +103,7 @@ def run(args):
             bar.close()
     wall = time.perf_counter() - started
     status = dataset["status"].values.reshape(-1)
-    failed = [str(s) for s in status if s not in ("ok", "not run")]
+    failed = failures(status)
     report = {
         "points": int(status.size),
         "dims": {name: int(size) for name, size in dataset["status"].sizes.items()},

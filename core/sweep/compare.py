@@ -12,7 +12,7 @@ import xarray as xr
 from ..design import Design
 from ..errors import TreadexError
 from ..simulation import simulate
-from .metrics import DEFAULT_METRICS, SCALARS, band_centres, frequency_axis, point_metrics
+from .metrics import SCALARS, band_centres, checked_metrics, frequency_axis, point_metrics
 
 #: Names of the two designs along the ``design`` dimension.
 LABELS = ("A", "B")
@@ -28,7 +28,7 @@ def compare(design_a, design_b, zone="leading", metrics=None):
     zone : str
         Zone of the scalar metrics (default the leading edge).
     metrics : sequence of str, optional
-        Scalar metrics (default all of :data:`~core.sweep.metrics.SCALARS`).
+        Scalar metrics (default :data:`~core.sweep.metrics.DEFAULT_METRICS`, all but the equilibrium check).
 
     Returns
     -------
@@ -51,10 +51,7 @@ def compare(design_a, design_b, zone="leading", metrics=None):
     for label, design in zip(LABELS, (design_a, design_b)):
         if not isinstance(design, Design):
             raise TreadexError(f"compare: design {label} must be a Design, got {type(design).__name__}")
-    metrics = DEFAULT_METRICS if metrics is None else tuple(metrics)
-    unknown = [m for m in metrics if m not in SCALARS]
-    if unknown:
-        raise TreadexError(f"metrics: unknown metric {unknown[0]!r}; valid: {', '.join(SCALARS)}")
+    metrics = checked_metrics(metrics)
     simulations = [simulate(d, warn=False) for d in (design_a, design_b)]  # their notes hold the warnings
     upper = max(d.analysis.upper_frequency for d in (design_a, design_b))
     step = min(s.kinematics.frequency_resolution for s in simulations)

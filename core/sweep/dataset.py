@@ -101,9 +101,14 @@ def build_dataset(plan, results, options):
         "zone": options["zone"],
         "metrics": ",".join(options["metrics"]),
         "points": plan.size,
-        "failed": int(sum(1 for s in status if s not in (OK, NOT_RUN))),
+        "failed": len(failures(status)),
     }
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def failures(status):
+    """The messages of the failed points among ``status`` values (neither "ok" nor "not run"), in point order."""
+    return [str(s) for s in np.asarray(status).reshape(-1) if s not in (OK, NOT_RUN)]
 
 
 def _axis_attrs(axis):

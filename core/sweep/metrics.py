@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 
+from ..errors import TreadexError
 from ..spectra import NOMINAL_THIRD_OCTAVE_CENTRES, third_octave_levels
 
 #: Scalar metrics: name → (unit, description). Names are the dataset's variables.
@@ -43,6 +44,15 @@ SCALARS = {
 #: Metrics computed when none are asked for: all but the equilibrium check, which rebuilds 65 frames
 #: (two thirds of the metrics' time; the rolling engine's tests hold Eq. 5 already).
 DEFAULT_METRICS = tuple(name for name in SCALARS if name != "equilibrium_error")
+
+
+def checked_metrics(metrics):
+    """The metric names asked for (default :data:`DEFAULT_METRICS`), as a tuple; TreadexError for an unknown one."""
+    metrics = DEFAULT_METRICS if metrics is None else tuple(metrics)
+    unknown = [m for m in metrics if m not in SCALARS]
+    if unknown:
+        raise TreadexError(f"metrics: unknown metric {unknown[0]!r}; valid: {', '.join(SCALARS)}")
+    return metrics
 
 
 def level_db(amplitude):

@@ -27,7 +27,7 @@ from ..design import Design
 from ..errors import TreadexError
 from ..simulation import simulate
 from .dataset import NOT_RUN, OK, build_dataset, check_out_path, finished_points, read_dataset, write_dataset
-from .metrics import DEFAULT_METRICS, SCALARS, band_centres, frequency_axis, point_metrics
+from .metrics import band_centres, checked_metrics, frequency_axis, point_metrics
 from .plan import make_plan, point_design, roll_group
 
 #: Lines of the common frequency axis of kept spectra when no step is given.
@@ -38,10 +38,7 @@ CONNECT_TIMEOUT_S = 30.0
 
 def sweep_options(base, metrics=None, zone="leading", bands=True, spectra=False, frequency_step=None):
     """What each point keeps: the scalar metrics, the zone, the band centres and the frequency axis."""
-    metrics = DEFAULT_METRICS if metrics is None else tuple(metrics)
-    unknown = [m for m in metrics if m not in SCALARS]
-    if unknown:
-        raise TreadexError(f"metrics: unknown metric {unknown[0]!r}; valid: {', '.join(SCALARS)}")
+    metrics = checked_metrics(metrics)
     if not metrics:
         raise TreadexError("metrics: give at least one metric")
     upper = base.analysis.upper_frequency
@@ -112,7 +109,8 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
         The swept fields (see :mod:`core.sweep.axes`): ``["operating.speed_kmh=40:120:9"]``
         or ``{"road.seed": [1, 2, 3]}``.
     metrics : sequence of str, optional
-        Scalar metrics to keep (:data:`~core.sweep.metrics.SCALARS`; default all).
+        Scalar metrics to keep (:data:`~core.sweep.metrics.SCALARS`; default
+        :data:`~core.sweep.metrics.DEFAULT_METRICS`, all but the equilibrium check).
     zipped : bool
         Advance the axes together instead of taking every combination.
     zone : str

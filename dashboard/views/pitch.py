@@ -18,7 +18,7 @@ from core import spectra
 from core.errors import TreadexError
 from core.pitch import design_sequence, rules_of
 from core.tread.pitch_constraints import ENUMERATION_LIMIT, sequence_count
-from core.tread.pitch_design import analyse, tonal_orders
+from core.tread.pitch_design import analyse, decode, tonal_orders
 from core.tread.pitch_search import Objective, exhaustive_search, tabu_search
 
 from .. import units as du
@@ -269,7 +269,7 @@ class PitchView(TabView):
             self.state.reject(f"pitch: {progress['error']}")
             return
         if progress["sequence"] is not None:
-            self.best_sequence = "".join(self._sizes[int(c)] for c in progress["sequence"])
+            self.best_sequence = decode(progress["sequence"], self._sizes)
             self.live.object += f"<br><code>{markdown_text(self.best_sequence)}</code>"
             self.apply_button.disabled = False
 

@@ -28,7 +28,7 @@ import param
 
 from core.errors import TreadexError
 from core.sweep import SCALARS, campbell, make_axis, make_plan, run_sweep, speed_axis, write_dataset
-from core.sweep.dataset import NOT_RUN, OK
+from core.sweep.dataset import NOT_RUN, OK, failures
 from core.sweep.metrics import DEFAULT_METRICS
 
 from .. import plots
@@ -113,7 +113,7 @@ def summary(dataset):
     status = np.asarray(dataset["status"].values).reshape(-1)
     total = status.size
     ok = int(np.sum(status == OK))
-    failed = [str(s) for s in status if s not in (OK, NOT_RUN)]
+    failed = failures(status)
     not_run = int(np.sum(status == NOT_RUN))
     axes = " × ".join(f"{name} ({dataset.sizes[name]})" for name in dataset["status"].dims)
     workers = dataset.attrs.get("workers", 1)
