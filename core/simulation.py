@@ -53,6 +53,9 @@ class Simulation:
         The histories and what a designer reads next to them.
     notes : tuple of str
         The warnings of every stage, first lines, sorted.
+    contact_road : core.road.surface.RoadSurface
+        The road on the half-space's contact grid (``road`` itself unless the design
+        rolls with the half-space on a finer ``road.contact_element_size``).
     """
 
     design: Design
@@ -61,6 +64,7 @@ class Simulation:
     road: object
     run: object
     notes: tuple = ()
+    contact_road: object = None
 
     @property
     def pattern(self):
@@ -201,7 +205,7 @@ def simulate(design, cache=None, progress=None, warn=True):
     for message, category in unique.items() if warn else ():
         warnings.warn(message, category, stacklevel=2)
     return Simulation(design=design, tread=tread, footprint=footprint, road=road, run=run,
-                      notes=tuple(sorted(m.splitlines()[0] for m in unique)))
+                      notes=tuple(sorted(m.splitlines()[0] for m in unique)), contact_road=contact_road)
 
 
 def _staged(cache, stage, key, build, notes):

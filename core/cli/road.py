@@ -116,37 +116,6 @@ def _nominal_pressure(args, footprint):
     return (args.load if args.load is not None else OperatingDesign().load) / footprint.contact_area
 
 
-def _winkler_figures(footprint, pressure, p0, elapsed):
-    """The half-space's figures for the Winkler R at the nominal pressure p0 (uniform patch, T = IT = 1).
-
-    The bedding is in contact everywhere (P = p0 − mean R + R > 0: no gap); its
-    "contact" is where the texture presses beyond h_ref (R > 0).
-    """
-    R = pressure.R[footprint.mask]
-    return {"contact_fraction": float(np.mean(R > 0)),
-            "pressure_max_kpa": (p0 - float(R.mean()) + float(R.max())) / 1e3,
-            "mean_gap_um": 0.0, "solver_iterations": 0, "solve_s": elapsed}
-
-
-def _halfspace_figures(texture):
-    return {"contact_fraction": texture.contact_fraction, "pressure_max_kpa": texture.pressure_max / 1e3,
-            "mean_gap_um": texture.mean_gap * 1e6, "solver_iterations": texture.iterations, "solve_s": texture.solve_s}
-
-
-def _r_figures(footprint, pressure, load):
-    """R's figures over the contact elements and, with a load, Eq. 8's."""
-    R = pressure.R[footprint.mask]
-    texture_load = pressure.texture_load(footprint.element_area)
-    out = {"r_max_kpa": float(R.max()) / 1e3, "r_mean_kpa": float(R.mean()) / 1e3, "texture_load_n": texture_load}
-    if load is not None:
-        from ..road.pressure import texture_excitation
-
-        ones = np.ones(footprint.shape)
-        result = texture_excitation(load, footprint, ones, ones, pressure)
-        out |= {"load_n": load, "p_avg_kpa": result.p_avg / 1e3, "texture_share": texture_load / load}
-    return out
-
-
 def _halfspace_pressure(args, design, fine, footprint, p0):
     from ..road.halfspace import patch_halfspace_pressure
 
@@ -161,6 +130,7 @@ def _halfspace_pressure(args, design, fine, footprint, p0):
 
 def run(args):
     from ..road import RoadWarning
+    from ..road.comparison import halfspace_figures, r_figures, winkler_figures
     from ..road.texture import texture_spectrum
 
     with warnings.catch_warnings(record=True) as caught:
@@ -172,7 +142,7 @@ def run(args):
     spectrum = texture_spectrum(road.heights, road.dx)
     footprint, pressure, winkler_s = _texture_pressure(args, design, road)
     p0 = _nominal_pressure(args, footprint)
-    winkler = _winkler_figures(footprint, pressure, p0, winkler_s)
+    winkler = winkler_figures(footprint, pressure, p0, winkler_s)
     halfspace = design.contact == "halfspace"
     report = {
         "kind": design.kind,
@@ -200,20 +170,14 @@ def run(args):
         "nominal_pressure_kpa": p0 / 1e3,
     }
     if not halfspace:
-        report |= winkler | _r_figures(footprint, pressure, args.load)
+        report |= winkler | r_figures(footprint, pressure, args.load)
     else:
-        from ..errors import TextureOverloadError
-
         texture = _halfspace_pressure(args, design, fine, footprint, p0)
         report |= {"poisson": texture.poisson, "effective_modulus_mpa": texture.effective_modulus / 1e6,
                    "contact_element_mm": [texture.contact_cell[0] / MM, texture.contact_cell[1] / MM],
                    "solver_residual": texture.residual}
-        report |= _halfspace_figures(texture) | _r_figures(footprint, texture, args.load)
-        try:
-            winkler |= _r_figures(footprint, pressure, args.load)
-        except TextureOverloadError:  # the comparison only: the Winkler R alone would carry more than the load
-            winkler |= _r_figures(footprint, pressure, None) | {"load_n": args.load, "p_avg_kpa": None}
-            winkler["texture_share"] = winkler["texture_load_n"] / args.load
+        report |= halfspace_figures(texture) | r_figures(footprint, texture, args.load)
+        winkler |= r_figures(footprint, pressure, args.load, strict=False)  # the comparison only
         report["winkler"] = winkler
     if args.out:
         from ..road import save_road_npy
