@@ -167,7 +167,7 @@ def simulate(design, cache=None, progress=None, warn=True):
                                                              f"{iterations} iterations"))
         texture = _staged(cache, "contact", contact_key, lambda: halfspace_road_pressure(
             contact_road.heights, contact_road.dx, contact_road.dy, p0, design.compound.modulus, design.road.poisson,
-            (sx, sy), progress=report), notes)
+            (sx, sy), progress=report), notes, record=False)  # it warns of nothing: errors only
 
     options = rolling_options(design)
     speed_free = operating.duration is None  # a duration sets the steps through the speed
@@ -208,8 +208,16 @@ def simulate(design, cache=None, progress=None, warn=True):
                       notes=tuple(sorted(m.splitlines()[0] for m in unique)), contact_road=contact_road)
 
 
-def _staged(cache, stage, key, build, notes):
-    """A stage's value from the cache (or built), adding the warnings it gave to ``notes``."""
+def _staged(cache, stage, key, build, notes, record=True):
+    """A stage's value from the cache (or built), adding the warnings it gave to ``notes``.
+
+    Recording holds the process's warning-filter lock (:mod:`core._warnings`) for the
+    whole build, so ``record=False`` builds a long stage that gives no warnings (the
+    half-space solve, tens of seconds) without it: other threads' stages (another
+    session of the app) would wait on that lock.
+    """
+    if not record:
+        return cache.get(f"{stage}:{key}", build)
 
     def recorded():
         with captured(record=True) as caught:

@@ -282,3 +282,31 @@ def test_a_halfspace_r_that_would_carry_more_than_the_load_is_refused_with_advic
     with pytest.raises(TreadexError, match=r"^texture: a half-space R is used only with contact 'halfspace'"):
         simulate_rolling(s.pattern, s.footprint, s.road, 4000.0, 20.0, distance=0.3, texture=s.run.texture,
                          options=RollingOptions(upper_frequency=1500.0))
+
+
+def test_a_running_solve_does_not_hold_other_threads_simulations():
+    """The app's server simulates a half-space design in a thread; other sessions' runs must not wait for it."""
+    import threading
+
+    solving, release = threading.Event(), threading.Event()
+
+    def progress(fraction, message):
+        solving.set()
+        assert release.wait(60)  # the solve stands still here, inside its stage
+
+    thread = threading.Thread(target=lambda: simulate(COARSE, cache=ResultCache(), progress=progress, warn=False),
+                              daemon=True)
+    thread.start()
+    try:
+        assert solving.wait(60)
+        other = {}
+        runner = threading.Thread(target=lambda: other.setdefault(
+            "run", simulate(COARSE.replace("road.contact", "winkler"), cache=ResultCache(), warn=False)), daemon=True)
+        runner.start()
+        runner.join(60)
+        assert "run" in other and other["run"].run.contact == "winkler"  # done while the solve still stands
+        assert thread.is_alive()
+    finally:
+        release.set()
+        thread.join(120)
+    assert not thread.is_alive()
