@@ -26,7 +26,7 @@ from dashboard.sidebar import (AnnotationPanel, FootprintPanel, OperatingPanel, 
                                collapsed_card)
 from dashboard.state import AppState
 from dashboard.views import (DynamicsView, FootprintView, HistoryView, MechanicsView, PitchView, ReportView,
-                             SpectraView, SweepView, TreadView, status_html)
+                             SolvingBar, SpectraView, SweepView, TreadView, status_html)
 
 TITLE = "treadex — tread-pattern excitation"
 #: The tabs in order and the view class of each (a view is built when its tab is first shown).
@@ -99,6 +99,7 @@ class Session:
         state = self.state
         self.status = pn.pane.HTML(pn.bind(lambda revision, error: status_html(state), state.param.revision,
                                            state.param.last_error), sizing_mode="stretch_width", height=44)
+        self.solving = SolvingBar(state)  # a half-space design's background solve
         self.sidebar = [
             pn.Card(TreadPanel(state), title="Tread", sizing_mode="stretch_width"),
             pn.Card(AnnotationPanel(state), title="Annotations", sizing_mode="stretch_width"),
@@ -136,12 +137,13 @@ class Session:
         """
         from panel.links import Callback
 
-        for name in ("Tread mechanics", "Pitch sequence", "Sweep"):  # their work stops with the session
+        for name in ("Footprint", "Tread mechanics", "Pitch sequence", "Sweep"):  # their work stops with the session
             view = self.views.get(name)
             if view is not None:
                 view.cancel()
+        self.state.stop_background()
         released = 0
-        for root in (*self.sidebar, self.status, self.tabs):
+        for root in (*self.sidebar, self.status, self.solving.__panel__(), self.tabs):
             for obj in root.select():
                 released += Callback.registry.pop(obj, None) is not None
         self.views.clear()
@@ -162,7 +164,8 @@ def create_app(pattern=None):
     if doc is None or doc.session_context is None:
         session = Session(pattern)
         template = pn.template.BootstrapTemplate(title=TITLE, sidebar=session.sidebar,
-                                                 main=[session.status, session.tabs], sidebar_width=380)
+                                                 main=[session.status, session.solving, session.tabs],
+                                                 sidebar_width=380)
         template.session, template.state, template.views = session, session.state, session.views
         return template
     if log.level == logging.NOTSET:  # `panel serve` sets the level of Bokeh's logger only
@@ -184,7 +187,7 @@ def create_app(pattern=None):
             session = Session(pattern, served=True)
             with pn.io.hold(freeze=True):  # one message and one walk of the model graph for the whole page
                 sidebar.objects = session.sidebar
-                main.objects = [session.status, session.tabs]
+                main.objects = [session.status, session.solving, session.tabs]
             template.session, template.state, template.views = session, session.state, session.views
             log.info("session %s built: cache hits %d, misses %d", id(doc), session.cache_use["hits"],
                      session.cache_use["misses"])

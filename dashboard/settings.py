@@ -17,6 +17,7 @@ import param
 from core import design as cd
 from core import paper
 from core.mechanics.section import TreadSection
+from core.road.halfspace import DEFAULT_POISSON
 from core.road.pressure import DEFAULT_PERCENTILE
 from core.tread.rib_factor import LAW_NAMES
 
@@ -295,7 +296,7 @@ class RoadSettings(UnitAware):
 
     _quantities = {"mpd": "small_length", "wavelength": "small_length", "amplitude": "small_length",
                    "stone_size": "small_length", "rolloff": "small_length", "stiffness": "stiffness",
-                   "file_spacing": "small_length"}
+                   "file_spacing": "small_length", "contact_element_size": "small_length"}
 
     kind = param.Selector(default="random", objects=list(cd.ROAD_KINDS), precedence=1,
                           doc="Road texture model, or a height file (upload .csv or .npy).")
@@ -324,22 +325,38 @@ class RoadSettings(UnitAware):
                                         doc="Percentile of the heights under the patch taken as the reference level.")
     file_spacing = param.Number(default=1.0, bounds=(0.01, 100.0), precedence=19, label="File spacing",
                                 doc="Sample spacing of a road file without coordinates.")
+    contact = param.Selector(default="winkler", objects=list(cd.CONTACT_MODELS), precedence=6, label="Contact model",
+                             doc="How the heights become R: a Winkler bedding (each point a spring), or an elastic "
+                                 "half-space solved with Tamaas (tens of seconds a revolution, in the background).")
+    poisson = param.Number(default=DEFAULT_POISSON, bounds=(0.0, 0.5), inclusive_bounds=(False, False), step=0.01,
+                           precedence=20, label="Poisson's ratio",
+                           doc="Half-space: Poisson's ratio of the tread rubber (E* = E/(1 - nu^2)).")
+    auto_contact_grid = param.Boolean(default=True, precedence=21, label="Contact grid = element grid",
+                                      doc="Half-space: solve on the element grid (else on cells of the size below).")
+    contact_element_size = param.Number(default=0.5, bounds=(0.01, 50.0), softbounds=(0.1, 2.0), step=0.05,
+                                        precedence=22, label="Contact cell",
+                                        doc="Half-space: largest contact cell, at most the element size.")
 
     _paths = {name: f"road.{name}" for name in (
         "kind", "mpd", "seed", "wavelength", "amplitude", "direction", "stone_size", "coverage", "hurst", "rolloff",
-        "reference_percentile", "file_spacing")}
+        "reference_percentile", "file_spacing", "contact", "poisson")}
 
     def design_changes(self, names):
-        """As :meth:`UnitAware.design_changes`; no stiffness (None) while the bedding comes from the compound."""
+        """As :meth:`UnitAware.design_changes`; no stiffness (None) while the bedding comes from the compound,
+        and no contact cell (None) while the half-space is solved on the element grid."""
         changes = super().design_changes(names)
+        si = self.si()
         if {"auto_stiffness", "stiffness"} & set(names):
-            changes["road.stiffness"] = None if self.auto_stiffness else self.si()["stiffness"]
+            changes["road.stiffness"] = None if self.auto_stiffness else si["stiffness"]
+        if {"auto_contact_grid", "contact_element_size"} & set(names):
+            changes["road.contact_element_size"] = None if self.auto_contact_grid else si["contact_element_size"]
         return changes
 
     def show(self, design):
         super().show(design)
-        stiffness = design.road.stiffness
-        self.set_si({"auto_stiffness": stiffness is None} | ({} if stiffness is None else {"stiffness": stiffness}))
+        stiffness, cell = design.road.stiffness, design.road.contact_element_size
+        self.set_si({"auto_stiffness": stiffness is None} | ({} if stiffness is None else {"stiffness": stiffness})
+                    | {"auto_contact_grid": cell is None} | ({} if cell is None else {"contact_element_size": cell}))
 
 
 class OperatingSettings(UnitAware):

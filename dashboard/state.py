@@ -22,6 +22,7 @@ from core.errors import TreadexError, describe
 from core.simulation import simulate
 from core.simulation import solve_mechanics as solve_section
 
+from .background import BackgroundJob
 from .settings import (
     HIDDEN,
     DynamicsSettings,
@@ -43,9 +44,13 @@ def first_line(error):
     return str(error).splitlines()[0] if str(error) else type(error).__name__
 
 
-#: Why the app does not run the half-space contact model (issue 17: its app part is still to come).
-HALFSPACE_REFUSED = ("road.contact: the app runs the Winkler bedding only; the half-space solve takes some 40 s "
-                     "a revolution at 1 mm: run it with treadex roll --project FILE (or --contact halfspace)")
+class _Cancelled(Exception):
+    """Raised by a background solve's progress callback once the solve is cancelled or superseded."""
+
+
+def runs_in_background(design):
+    """Whether a design is simulated in a thread: the half-space solve takes tens of seconds a revolution."""
+    return design.road.contact == "halfspace"
 
 
 class AppState(param.Parameterized):
@@ -94,6 +99,12 @@ class AppState(param.Parameterized):
     busy = param.Boolean(default=False, precedence=HIDDEN, doc="True while the core computes.")
     baseline = param.ClassSelector(class_=Design, default=None, allow_None=True, precedence=HIDDEN,
                                    doc="The design pinned as baseline (A) of the comparison and the report.")
+    pending = param.ClassSelector(class_=Design, default=None, allow_None=True, precedence=HIDDEN,
+                                  doc="A design being simulated in the background (a half-space solve); the "
+                                      "results shown stay those of `design` until it is done.")
+    progress = param.Number(default=0.0, bounds=(0.0, 1.0), precedence=HIDDEN,
+                            doc="Share of the background solve done.")
+    progress_message = param.String(default="", precedence=HIDDEN, doc="What the background solve is doing.")
 
     def __init__(self, notify=None, warn=None, pattern=None, design=None, compute=True, batch=None, **params):
         design = Design() if design is None else design
@@ -109,6 +120,7 @@ class AppState(param.Parameterized):
         self._pending = []
         self._showing = False
         self._warned = set()
+        self._job = None  # the background simulation of `pending`
         self._show(design)
         for settings in self.sections():
             names = [n for n in settings.param if n not in ("name", "units")]
@@ -134,13 +146,18 @@ class AppState(param.Parameterized):
             pending, self._pending = self._pending, []
             self.edit(*pending)
 
+    @property
+    def target(self):
+        """The design the next edit changes: the one being simulated in the background, else the one in force."""
+        return self.design if self.pending is None else self.pending
+
     def edit(self, *changes):
         """Apply design changes ({dotted path: SI value}, in order); False (nothing changed) on bad input."""
         if self._holding:
             self._pending.extend(changes)
             return True
         try:
-            design = self.design
+            design = self.target
             for change in changes:
                 design = design.replace(change)
         except TreadexError as exc:
@@ -150,10 +167,13 @@ class AppState(param.Parameterized):
     def apply(self, design, source=""):
         """Make ``design`` the session's design and publish its simulation; False (previous kept) on bad input.
 
-        ``source`` (a file name) starts the message of a refusal.
+        ``source`` (a file name) starts the message of a refusal. A half-space design
+        is simulated in a thread (:meth:`_simulate_in_background`); a new design
+        supersedes one still being simulated.
         """
-        if design.road.contact != "winkler":  # a solve of tens of seconds would hold the server's one thread
-            return self._refuse(TreadexError(HALFSPACE_REFUSED), prefix=f"{source}: " if source else "")
+        self.stop_background()
+        if runs_in_background(design):
+            return self._simulate_in_background(design, source)
         self.busy = True
         try:
             simulation = simulate(design, warn=False)  # its notes hold the warnings (shown once a session)
@@ -164,6 +184,71 @@ class AppState(param.Parameterized):
         self._publish(simulation)
         return True
 
+    def _simulate_in_background(self, design, source):
+        """Simulate ``design`` in a thread; its result is published on the session's own thread when done.
+
+        Meanwhile ``pending`` holds it, the widgets show it and the results stay those of
+        the design in force. Served, this returns True at once; unserved (scripts,
+        tests) the job runs to its end first and this returns whether it was applied.
+        """
+        job, outcome = BackgroundJob("half-space contact"), {}
+
+        def progress(fraction, message):
+            if job.cancelled.is_set():
+                raise _Cancelled
+            outcome["progress"] = (fraction, message)
+
+        def work():
+            try:
+                outcome["simulation"] = simulate(design, warn=False, progress=progress)
+            except _Cancelled:
+                pass
+            except Exception as exc:  # noqa: BLE001 - shown to the user, never lost in the thread
+                outcome["error"] = exc
+            finally:
+                outcome["done"] = True
+
+        def tick():
+            if job is not self._job:  # cancelled or superseded
+                job.done()
+                return
+            fraction, message = outcome.get("progress", (0.0, "half-space contact: starting"))
+            self.param.update(progress=fraction, progress_message=message)
+            if not outcome.get("done"):
+                return
+            self.stop_background()
+            if "simulation" in outcome:
+                self._publish(outcome["simulation"])
+                outcome["applied"] = True
+            elif "error" in outcome:
+                error = outcome["error"]
+                if not isinstance(error, TreadexError):
+                    error = f"half-space contact: the solve failed ({type(error).__name__}: {first_line(error)})"
+                self._refuse(error, prefix=f"{source}: " if source else "")
+
+        self._job = job
+        self.param.update(pending=design, busy=True, progress=0.0, progress_message="half-space contact: starting")
+        self._show(design)
+        job.start(work, tick)
+        return outcome.get("applied", self._job is job)
+
+    def stop_background(self):
+        """End the background simulation, if any (its thread stops at its next progress report)."""
+        job, self._job = self._job, None
+        if job is not None:
+            job.cancel()
+            self.param.update(pending=None, busy=False, progress=0.0, progress_message="")
+
+    def cancel_solve(self):
+        """Cancel the background simulation: the widgets show the design in force again. False if none ran."""
+        if self._job is None:
+            return False
+        self.stop_background()
+        self._show(self.design, self.simulation)
+        self.units = self.design.units
+        self._notify("half-space contact: cancelled; the design in force is unchanged")
+        return True
+
     def reject(self, message):
         """Refuse a change: record and show its one-line message; returns False."""
         message = str(message).splitlines()[0] if message else "refused"
@@ -172,8 +257,9 @@ class AppState(param.Parameterized):
         return False
 
     def _refuse(self, error, prefix=""):
-        self._show(self.design, self.simulation)  # the widgets show the design in force again
-        self.units = self.design.units
+        target = self.target  # the widgets show the design in force (or being simulated) again
+        self._show(target, self.simulation)
+        self.units = target.units
         return self.reject(prefix + first_line(error))
 
     def _publish(self, simulation):
@@ -226,7 +312,7 @@ class AppState(param.Parameterized):
         self.edit(settings.design_changes(names))
 
     def _units_switched(self, event):
-        if event.new == self.design.units:  # the design's own units, published with it
+        if event.new == self.target.units:  # the design's own units, published with it
             return
         self._showing = True
         try:
@@ -240,7 +326,7 @@ class AppState(param.Parameterized):
         """A library pattern (its own settings, the computation's kept) or the last uploaded tread."""
         source = "library" if pattern_chosen else self.tread.source
         if source == "library":
-            kept = {name: getattr(self.design.tread, name) for name in KEPT_ON_NEW_PATTERN}
+            kept = {name: getattr(self.target.tread, name) for name in KEPT_ON_NEW_PATTERN}
             tread = TreadDesign(pattern=self.tread.pattern, **kept)
         else:
             tread = self.uploads.get(source)
@@ -310,7 +396,7 @@ class AppState(param.Parameterized):
             file = EmbeddedFile(filename, data)
         except TreadexError as exc:
             return self._refuse(exc)
-        spacing = self.design.road.file_spacing
+        spacing = self.target.road.file_spacing
         if spacing is None:
             spacing = self.road.si()["file_spacing"]
         return self.edit({"road.kind": "file", "road.file": file, "road.file_spacing": spacing})
@@ -343,7 +429,7 @@ class AppState(param.Parameterized):
         if result is None or result.regions is None:
             return self.reject(f"region {describe(region_id)}: this tread has no groove regions")
         try:
-            annotations = annotate_region(result.regions, self.design.tread.resolved().annotations, region_id,
+            annotations = annotate_region(result.regions, self.target.tread.resolved().annotations, region_id,
                                           ratio, source=f"region {region_id} ratio")
         except TreadexError as exc:
             return self.reject(first_line(exc))
@@ -365,7 +451,7 @@ class AppState(param.Parameterized):
     def add_probe(self, row, column):
         """Follow the force of patch element (row, column)."""
         probe = (int(row), int(column))
-        probes = self.design.analysis.probes
+        probes = self.target.analysis.probes
         if probe not in probes:
             self.edit({"analysis.probes": probes + (probe,)})
 

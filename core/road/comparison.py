@@ -157,12 +157,15 @@ def compare_contact_models(footprint, road, pressure, modulus, depth, stiffness=
                              nominal_pressure=float(pressure), winkler_s=winkler_s)
 
 
-def design_contact_comparison(simulation, progress=None):
+def design_contact_comparison(simulation, progress=None, cache=None):
     """Both models' R where a simulated design's patch first stands on its road (start row 0).
 
-    The design's own footprint, road (on its contact grid where
-    ``road.contact_element_size`` asks for a finer one), compound, bedding and
-    Poisson's ratio, whichever contact model the design rolls with; p0 = F_t / A_c.
+    The design's own footprint, road (on its contact grid where the design rolls
+    with the half-space on a finer ``road.contact_element_size``), compound, bedding
+    and Poisson's ratio, whichever contact model the design rolls with; p0 = F_t / A_c.
+    The bedding's h_ref is the percentile of the heights under this patch (a Winkler
+    run takes it over its whole road strip). The comparison is cached on what it
+    reads (not the speed, say).
 
     Parameters
     ----------
@@ -170,14 +173,26 @@ def design_contact_comparison(simulation, progress=None):
         A simulated design.
     progress : callable, optional
         ``progress(iterations)`` during the half-space solve.
+    cache : core.cache.ResultCache, optional
+        Where it is kept (default the process's shared cache).
 
     Returns
     -------
     ContactComparison
     """
+    from ..cache import RESULTS
+    from .._settings import canonical_digest
+
     design = simulation.design
-    footprint, compound = simulation.footprint, design.compound
-    return compare_contact_models(
-        footprint, simulation.road, nominal_pressure(design.operating.load, footprint), compound.modulus,
-        compound.depth, design.road.stiffness, design.road.reference_percentile, design.road.poisson,
-        contact_road=simulation.contact_road, progress=progress)
+    footprint, compound, road = simulation.footprint, design.compound, simulation.road
+    contact = simulation.contact_road if simulation.contact_road is not None else road
+    key = canonical_digest({
+        "road": design.road.to_dict(embed=False), "footprint": design.footprint.to_dict(embed=False),
+        "grid": [road.dx, road.dy, contact.dx, contact.dy], "extent": [road.length, road.width],
+        "load": design.operating.load, "modulus": compound.modulus, "depth": compound.depth,
+    })
+    cache = RESULTS if cache is None else cache
+    return cache.get("contact-comparison:" + key, lambda: compare_contact_models(
+        footprint, road, nominal_pressure(design.operating.load, footprint), compound.modulus, compound.depth,
+        design.road.stiffness, design.road.reference_percentile, design.road.poisson, contact_road=contact,
+        progress=progress))

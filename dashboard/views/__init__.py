@@ -18,10 +18,11 @@ from .mechanics import MechanicsView
 from .pitch import PitchView
 from .regions import RegionTable
 from .report import ReportView
+from .solving import SolvingBar
 from .spectra import SpectraView
 from .status import status_html
 from .sweep import SweepView
 from .tread import TreadView
 
 __all__ = ["CompareView", "DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "PitchView", "RegionTable",
-           "ReportView", "SpectraView", "SweepView", "TabView", "TreadView", "status_html"]
+           "ReportView", "SolvingBar", "SpectraView", "SweepView", "TabView", "TreadView", "status_html"]

@@ -1,4 +1,5 @@
-"""The Footprint tab: G, R and P on the patch at a time step, animated by a Player; a tap adds a probe.
+"""The Footprint tab: G, R and P on the patch at a time step, animated by a Player; a tap adds a probe; R under
+both contact models side by side (:mod:`dashboard.views.contact`).
 
 The maps change with every Player step and every new road, so they are
 :class:`~dashboard.live_plot.LivePlot` figures: drawn by HoloViews once, then updated in place.
@@ -13,6 +14,7 @@ from .. import plots
 from .. import units as du
 from ..live_plot import LivePlot, show_together
 from .base import TabView
+from .contact import ContactView
 
 #: Frame height and largest frame width of the P map and of the G and R maps [px]: the G and R maps sit
 #: side by side in a 1366 px wide window.
@@ -44,6 +46,7 @@ class FootprintView(TabView):
         self.param.watch(lambda event: self._draw(*self._owed), "shown")  # and a first draw when first shown
         self._draw()
         # 110 px: Panel's default 80 px clips the loop-policy buttons under the value label
+        self.contact = ContactView(state)  # R under both contact models, solved on request
         self.player = pn.widgets.Player.from_param(self.param.step, interval=80, loop_policy="loop", height=110,
                                                    sizing_mode="stretch_width", show_value=True)
         self._layout = pn.Column(
@@ -52,6 +55,7 @@ class FootprintView(TabView):
             pn.Row(self.g_map.pane, self.r_map.pane, sizing_mode="stretch_width"),
             self._text(pn.pane.Markdown, self._notes, self.param.run, self.param.step, sizing_mode="stretch_width",
                        height=50),
+            self.contact,
             sizing_mode="stretch_width",
         )
 
@@ -126,6 +130,10 @@ class FootprintView(TabView):
         return (f"dt = {k.time_step * 1e6:.3g} µs (one element per step), {k.steps} steps, Nyquist "
                 f"{k.nyquist:.4g} Hz, resolution {k.frequency_resolution:.3g} Hz. Equilibrium at step {step}: "
                 f"|ΣP·A − F|/F = {error:.2e}. Row 0 of every map is the leading edge (top).")
+
+    def cancel(self):
+        """Stop the contact comparison's solve (the session is ending)."""
+        self.contact.cancel()
 
     def __panel__(self):
         return self._layout

@@ -107,15 +107,6 @@ def test_a_project_with_an_impossible_design_keeps_the_previous_design():
     assert state.design is design and state.footprint.width == 140.0
 
 
-def test_a_half_space_project_is_refused_and_the_design_kept():
-    state = AppState()
-    design = state.design
-    project = design.replace("road.contact", "halfspace").to_json()
-    assert not state.open_project("hs.treadex.json", project.encode())
-    assert state.last_error.startswith("hs.treadex.json: road.contact: the app runs the Winkler bedding only")
-    assert state.design is design and state.simulation.run.contact == "winkler"
-
-
 def _treadex(*args, cwd):
     return subprocess.run([sys.executable, "-m", "core", *args], capture_output=True, text=True, cwd=cwd, timeout=600)
 

@@ -88,3 +88,13 @@ def test_a_design_on_a_finer_contact_grid_compares_on_it():
     c = design_contact_comparison(s)
     assert s.contact_road.dx == pytest.approx(s.road.dx / 2) and c.halfspace.subdivision == (2, 2)
     assert c.winkler.R.shape == c.halfspace.R.shape == s.footprint.shape
+
+
+def test_the_comparison_is_cached_on_what_it_reads():
+    cache = ResultCache()
+    s = simulate(COARSE, cache=cache)
+    first = design_contact_comparison(s, cache=cache)
+    faster = simulate(COARSE.replace("operating.speed", 30.0), cache=cache)
+    assert design_contact_comparison(faster, cache=cache) is first  # the speed is not read
+    other = simulate(COARSE.replace("road.poisson", 0.4), cache=cache)
+    assert design_contact_comparison(other, cache=cache).halfspace.poisson == 0.4

@@ -1,0 +1,172 @@
+"""R under both contact models side by side, where the run starts on the current road (part of the Footprint tab).
+
+The half-space patch solve takes a second or more, so it runs on request, in a
+thread (:class:`~dashboard.background.BackgroundJob`), through the one core function
+:func:`core.road.comparison.design_contact_comparison`; the figures are those
+``treadex road --contact halfspace --json`` prints. A new design that changes what
+the comparison reads clears it.
+"""
+
+import numpy as np
+import pandas as pd
+import panel as pn
+import param
+from panel.viewable import Viewer
+
+from core.errors import TreadexError
+from core.road.comparison import design_contact_comparison
+
+from .. import plots
+from .. import units as du
+from ..background import BackgroundJob
+
+#: Frame height and largest width of each R map [px]: two side by side in a 1366 px window.
+MAP_HEIGHT, MAP_WIDTH = 240, 300
+MODELS = {"winkler": "Winkler bedding", "halfspace": "elastic half-space"}
+
+
+class ContactView(Viewer):
+    """Winkler R beside half-space R at the run's first step, with each model's figures."""
+
+    comparison = param.Parameter(default=None, precedence=-1, doc="The core ContactComparison shown (or None).")
+
+    def __init__(self, state, **params):
+        super().__init__(**params)
+        self.state = state
+        self.job = BackgroundJob("contact comparison")
+        self._outcome = {}
+        self._design = self._extent = None  # the design compared and its road's extent and grid
+        self.button = pn.widgets.Button(label="Compare the contact models", color="primary",
+                                        css_classes=["w-contact-compare"], width=260)
+        self.button.on_click(lambda event: self.start())
+        self.status = pn.pane.Markdown(self._prompt(), sizing_mode="stretch_width", css_classes=["w-contact-status"])
+        # two panes, not one hv.Layout: Panel sets its design on a layout's GridPlot model, which Bokeh refuses
+        self.panes = {model: pn.pane.HoloViews(None) for model in MODELS}
+        self.maps = pn.Row(*self.panes.values(), sizing_mode="stretch_width", visible=False)
+        self.table = pn.pane.DataFrame(None, sizing_mode="stretch_width", visible=False, index=True,
+                                       css_classes=["w-contact-table"])
+        state.param.watch(self._new_design, "simulation")
+        state.param.watch(lambda event: self._draw(), "units")
+        self._layout = pn.Column(pn.pane.Markdown("#### Texture pressure R under both contact models"),
+                                 pn.Row(self.button, self.status, sizing_mode="stretch_width"), self.maps, self.table,
+                                 sizing_mode="stretch_width")
+
+    def _prompt(self):
+        return ("The bedding's R beside the half-space's (Tamaas) where the patch first stands on this road, at the "
+                "nominal pressure F/A. The half-space solve takes a second or more.")
+
+    def start(self):
+        """Solve the comparison of the design in force in a thread; False if one is running."""
+        simulation = self.state.simulation
+        if simulation is None or self.job.polling:
+            return False
+        self._outcome = outcome = {}
+        self.button.disabled = True
+        self.status.object = "Solving the half-space under the patch…"
+
+        def progress(iterations):
+            if self.job.cancelled.is_set():
+                raise TreadexError("contact comparison: cancelled")
+            outcome["iterations"] = iterations
+
+        def work():
+            try:
+                outcome["comparison"] = design_contact_comparison(simulation, progress=progress)
+            except TreadexError as exc:
+                outcome["error"] = str(exc).splitlines()[0]
+            except Exception as exc:  # noqa: BLE001 - said, not lost in the thread
+                outcome["error"] = f"contact comparison: {type(exc).__name__}: {exc}"
+            finally:
+                outcome["done"] = True
+
+        self.job.start(work, lambda: self._report(outcome, simulation))
+        return True
+
+    def _report(self, outcome, simulation):
+        if outcome is not self._outcome:  # a cleared or newer comparison
+            self.job.done()
+            return
+        if not outcome.get("done"):
+            self.status.object = f"Solving the half-space under the patch… {outcome.get('iterations', 0)} iterations"
+            return
+        self.job.done()
+        self.button.disabled = False
+        if "error" in outcome:
+            self.status.object = "The comparison failed; the design is unchanged."
+            self.state.reject(outcome["error"])
+            return
+        self._design, self._extent = simulation.design, _extent(simulation)
+        self.comparison = outcome["comparison"]
+        self._draw()
+
+    def _new_design(self, event):
+        """Clear a comparison the new design would change (what the comparison reads, as its cache key)."""
+        if self.comparison is None or event.new is None:
+            return
+        old, new = self._design, event.new.design
+        if (old.road, old.footprint, old.compound, old.operating.load, self._extent) != (
+                new.road, new.footprint, new.compound, new.operating.load, _extent(event.new)):
+            self._outcome = {}
+            self.job.cancel()
+            self.comparison, self._design = None, None
+            self.button.disabled = False
+            self.status.object = self._prompt()
+            self.maps.visible = self.table.visible = False
+
+    def _draw(self):
+        c = self.comparison
+        if c is None:
+            return
+        units = self.state.units
+        fp = c.footprint
+        label = du.label(units, "pressure")
+        top = float(du.from_si(units, "pressure", max(c.winkler.R.max(), c.halfspace.R.max(), 1e-12)))
+        for model, pane in self.panes.items():
+            pane.object = plots.patch_image(du.from_si(units, "pressure", getattr(c, model).R), fp.dx, fp.dy, units,
+                                            f"R, {MODELS[model]}", f"R [{label}]", cmap="magma", clim=(0, top),
+                                            height=MAP_HEIGHT, max_width=MAP_WIDTH)
+        self.table.object = figures_frame(c, self._design.operating.load, units)
+        self.maps.visible = self.table.visible = True
+        h = c.halfspace
+        self.status.object = (f"p0 = {du.from_si(units, 'pressure', c.nominal_pressure):.4g} {label}; the half-space "
+                              f"E* = {du.from_si(units, 'modulus', h.effective_modulus):.4g} "
+                              f"{du.label(units, 'modulus')} (ν {h.poisson:g}) on "
+                              f"{du.from_si(units, 'small_length', h.contact_cell[0]):.3g} × "
+                              f"{du.from_si(units, 'small_length', h.contact_cell[1]):.3g} "
+                              f"{du.label(units, 'small_length')} cells.")
+
+    def cancel(self):
+        """Stop a running comparison (the session is ending)."""
+        self.job.cancel()
+
+    def __panel__(self):
+        return self._layout
+
+
+def _extent(simulation):
+    road = simulation.road
+    return road.length, road.width, road.dx, road.dy
+
+
+def figures_frame(comparison, load, units):
+    """Each model's figures (:meth:`core.road.comparison.ContactComparison.figures`) as a table in display units."""
+    figures = comparison.figures(load)
+    pressure, force = du.label(units, "pressure"), du.label(units, "force")
+
+    def p(value_kpa):
+        return None if value_kpa is None else float(du.from_si(units, "pressure", value_kpa * 1e3))
+
+    rows = {
+        "contact [% of the patch]": lambda f: 100 * f["contact_fraction"],
+        f"largest pressure [{pressure}]": lambda f: p(f["pressure_max_kpa"]),
+        "mean gap [µm]": lambda f: f["mean_gap_um"],
+        f"R largest [{pressure}]": lambda f: p(f["r_max_kpa"]),
+        f"R mean [{pressure}]": lambda f: p(f["r_mean_kpa"]),
+        f"load R carries [{force}]": lambda f: float(du.from_si(units, "force", f["texture_load_n"])),
+        "share of the load [%]": lambda f: 100 * f["texture_share"],
+        f"P_avg, Eq. 8 [{pressure}]": lambda f: p(f["p_avg_kpa"]),
+        "solver iterations": lambda f: f["solver_iterations"],
+        "solve [s]": lambda f: f["solve_s"],
+    }
+    frame = pd.DataFrame({MODELS[m]: [row(figures[m]) for row in rows.values()] for m in MODELS}, index=list(rows))
+    return frame.map(lambda v: "—" if v is None or (isinstance(v, float) and np.isnan(v)) else f"{v:.4g}")
