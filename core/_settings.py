@@ -93,6 +93,10 @@ def coerce(where, value, spec):
         if isinstance(value, (list, tuple)) and all(isinstance(a, Annotation) for a in value):
             return tuple(value)
         return parse_annotations(list(value) if isinstance(value, tuple) else value, source=where)
+    if kind == "strokes":
+        from .tread.corrections import parse_strokes
+
+        return parse_strokes(value, source=where)
     if kind == "lengths":
         if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple, np.ndarray)):
             raise TreadexError(f"{where}: expected a list of lengths, got {describe(value)}")
@@ -193,6 +197,10 @@ def decode(value, kind, where, f):
         return EmbeddedFile.from_dict(value, where)
     if kind == "annotations":
         return parse_annotations(value, source=where)
+    if kind == "strokes":
+        from .tread.corrections import parse_strokes
+
+        return parse_strokes(value, source=where)
     if isinstance(kind, type) and issubclass(kind, Section):
         return kind.from_dict(value, where)
     if isinstance(kind, type) and dataclasses.is_dataclass(kind):

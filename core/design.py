@@ -5,7 +5,8 @@ with their SHA-256) with its segmentation, annotations and pitch layout; the
 footprint (parametric, or a measured map's bytes); the road (a generator with its
 parameters and seed, or a height file's bytes) and how its heights become the
 texture pressure R (a Winkler bedding or an elastic half-space); the operating
-point; the compound; the analysis options; and the tread section of the FE mechanics.
+point; the compound; the analysis options; the tread section of the FE mechanics; and
+the belt that the excitation drives (:mod:`core.response`, read by :func:`core.simulation.respond`).
 :func:`core.simulation.simulate` is the one path from a design to its result, so the
 same design gives the same numbers in the app, the command line, the report and scripts.
 
@@ -43,10 +44,13 @@ from .embedded import EmbeddedFile
 from .errors import TreadexError, describe
 from .jsonfile import parse_json
 from .mechanics.section import TreadSection
+from .response.belt import MODELS as BELT_MODELS, Belt
 from .road.halfspace import DEFAULT_POISSON
 from .road.pressure import DEFAULT_PERCENTILE
 from .rolling.run import TreadCompound
 from .tread.image import CLEANUP_AREA
+from .tread.geometry import CROP_MODES
+from .tread.segmentation import METHODS as SEGMENTATION_METHODS
 from .tread.rib_factor import LAW_NAMES
 from .units import KMH
 
@@ -105,11 +109,24 @@ class TreadDesign(Section):
     resolution: float = setting(None, "1/m", low=0.0, low_open=True, optional=True,
                                 doc="Pixels per metre, instead of width and length.")
     element_size: float = setting(1e-3, "m", low=0.0, low_open=True, doc="Element size of the computation grid.")
+    method: str = setting(None, kind=str, choices=SEGMENTATION_METHODS, optional=True,
+                          doc="Segmentation: otsu (one global threshold), local (flattened light, Sauvola), ridge "
+                              "(dark groove lines, photographs) or auto (the best by quality); None: the pattern's, "
+                              "else otsu.")
     threshold: float = setting(None, low=0.0, high=1.0, optional=True,
-                               doc="Grey threshold in [0, 1] (None: Otsu; a depth map: its contact level).")
+                               doc="Grey threshold in [0, 1] (None: the method's own; local and ridge: of the "
+                                   "flattened grey; a depth map: its contact level).")
     invert: bool = setting(None, kind=bool, optional=True, doc="Dark pixels are contact.")
     depth_map: bool = setting(None, kind=bool, optional=True, doc="Grey is rubber height over tread depth.")
     cleanup_area: float = setting(CLEANUP_AREA, "m^2", low=0.0, doc="Specks and holes up to this area are removed.")
+    deskew: bool = setting(None, kind=bool, optional=True,
+                           doc="Turn the image to the rolling direction of its circumferential grooves first.")
+    crop: str = setting(None, kind=str, choices=CROP_MODES, optional=True,
+                        doc="auto: drop the background margins around the tread band (width and length are then "
+                            "the band's); none.")
+    strokes: tuple = setting((), kind="strokes",
+                             doc="Brush corrections, in order: paint (contact) or erase (groove) strokes with a width "
+                                 "[m] along points [along, across] [m] of the analysed image.")
     it_threshold: float = setting(0.5, low=0.0, high=1.0, low_open=True, doc="Contact fraction at which IT = 1.")
     rib_factor_law: str = setting("paper", kind=str, choices=LAW_NAMES, doc="Law giving T of a non-contacting rib.")
     annotations: tuple = setting(None, kind="annotations", optional=True,
@@ -144,6 +161,17 @@ class TreadDesign(Section):
             from .tread.pitch import tire_circumference
 
             tire_circumference(self.tire_size)  # refuses a bad size now, naming it
+
+    def to_dict(self, embed=True):
+        """The section's JSON values; the segmentation fields that came after version 2's first files are left out
+        at their defaults, so the projects and design keys written before them stay as they were."""
+        out = super().to_dict(embed)
+        for name in ("method", "deskew", "crop"):
+            if out[name] is None:
+                del out[name]
+        if not out["strokes"]:
+            del out["strokes"]
+        return out
 
     @classmethod
     def from_image(cls, filename, data, **settings):
@@ -191,7 +219,7 @@ class TreadDesign(Section):
             if values.get(key) is None:
                 values[key] = value
         for key, fallback in (("invert", False), ("depth_map", False), ("annotations", ()), ("pitch_sequence", ""),
-                              ("image_pitch_letters", "")):
+                              ("image_pitch_letters", ""), ("method", "otsu"), ("deskew", False), ("crop", "none")):
             if values[key] is None:
                 values[key] = fallback
         if values["band"] is None:
@@ -211,6 +239,7 @@ class TreadDesign(Section):
         options = {
             "width": t.width, "length": t.length, "resolution": t.resolution, "element_size": t.element_size,
             "invert": t.invert, "depth_map": t.depth_map, "threshold": t.threshold, "cleanup_area": t.cleanup_area,
+            "method": t.method, "deskew": t.deskew, "crop": t.crop, "strokes": t.strokes,
             "it_threshold": t.it_threshold, "rib_factor_law": t.rib_factor_law, "annotations": t.annotations,
             "name": self.name,
             "source": f"library:{self.pattern}" if self.pattern is not None else self.image.filename,
@@ -234,7 +263,8 @@ def _library_defaults(name):
     _, options = pattern_options(name)
     meta = pattern_metadata(name)
     defaults = {key: options[key] for key in ("width", "length", "invert", "threshold", "depth_map", "tire_size",
-                                              "circumference", "pitch_sequence", "image_pitch_letters")
+                                              "circumference", "pitch_sequence", "image_pitch_letters", "method",
+                                              "deskew", "crop")
                 if options.get(key) is not None}
     if options.get("image_pitches"):
         defaults["image_pitches"] = tuple(options["image_pitches"])
@@ -413,6 +443,74 @@ class CalculatorDesign(Section):
     modes: int = setting(3, kind=int, low=1, high=20, doc="Rod modes to list.")
 
 
+_BELT = Belt()  # the belt's default parameters (core.response.belt): one place for them
+
+
+@dataclass(frozen=True)
+class BeltDesign(Section):
+    """The treadless tire's belt (Kropp's tensioned orthotropic plate on a foundation, or the ring) and its outputs (SI).
+
+    The radius and the width left ``None`` are the tread band's: circumference / 2π and
+    the tread width. The default parameters are chosen (not published): see docs/response.md.
+    """
+
+    _name = "belt"
+
+    model: str = setting("plate", kind=str, choices=BELT_MODELS,
+                         doc="plate (lateral modes sin(m·π·y/b)) or ring (laterally uniform).")
+    # physical bounds: a 5 cm radius and a 1 cm width are far below any tire's (and keep n/R finite)
+    radius: float = setting(None, "m", low=0.05, high=5.0, optional=True,
+                            doc="Belt radius R (None: the tread band's circumference / 2π).")
+    width: float = setting(None, "m", low=0.01, high=2.0, optional=True,
+                           doc="Belt width b, simply supported edges (None: the tread width).")
+    mass_per_area: float = setting(_BELT.mass_per_area, "kg/m^2", low=0.0, low_open=True, high=1e3,
+                                   doc="Mass per area m''.")
+    bending_x: float = setting(_BELT.bending_x, "N m", low=0.0, high=1e6, doc="Circumferential bending stiffness B_x.")
+    bending_y: float = setting(_BELT.bending_y, "N m", low=0.0, high=1e6, doc="Lateral bending stiffness B_y.")
+    bending_xy: float = setting(_BELT.bending_xy, "N m", low=0.0, high=1e6, doc="Twisting bending stiffness B_xy.")
+    tension_x: float = setting(_BELT.tension_x, "N/m", low=0.0, high=1e8, doc="Circumferential tension T_x.")
+    tension_y: float = setting(_BELT.tension_y, "N/m", low=0.0, high=1e8, doc="Lateral tension T_y.")
+    foundation: float = setting(_BELT.foundation, "N/m^3", low=0.0, high=1e12,
+                                doc="Foundation stiffness per area s (sidewalls and air).")
+    loss_factor: float = setting(_BELT.loss_factor, low=0.0, low_open=True, high=2.0,
+                                 doc="Loss factor η (at the reference frequency).")
+    loss_exponent: float = setting(_BELT.loss_exponent, low=-1.0, high=1.0,
+                                   doc="η(f) = η·(f / f_ref)^exponent; 0: constant.")
+    loss_reference_frequency: float = setting(_BELT.loss_reference_frequency, "Hz", low=0.0, low_open=True, high=1e5,
+                                              doc="Reference frequency f_ref of the loss law.")
+    upper_frequency: float = setting(2000.0, "Hz", low=20.0, high=20e3,
+                                     doc="Upper frequency of the response's outputs (the top 1/3-octave band's centre).")
+    mode_cutoff: float = setting(4000.0, "Hz", low=0.0, low_open=True, high=1e5,
+                                 doc="Modes with a natural frequency up to this are summed (at least the upper frequency).")
+    max_circumferential_order: int = setting(2000, kind=int, low=1, high=2000, doc="Largest circumferential order n.")
+    max_lateral_order: int = setting(400, kind=int, low=1, high=400, doc="Largest lateral order m of the plate.")
+    point_lateral: float = setting(0.0, "m", low=-1.0, high=1.0,
+                                   doc="Lateral position of the output points from the centre line.")
+    radiation_length: float = setting(0.3, "m", low=0.0, low_open=True, high=10.0,
+                                      doc="Arc of the belt, centred on the patch, whose velocity radiates (proxy).")
+    radiation_efficiency: float = setting(1.0, low=0.0, low_open=True, high=10.0, doc="Radiation efficiency σ.")
+    horn_gain_db: float = setting(0.0, "dB", low=0.0, high=40.0, doc="Horn-effect gain of the radiated power.")
+    rotation: bool = setting(False, kind=bool,
+                             doc="The belt's material moves through the patch: its waves are Doppler-shifted by ±n·V/R "
+                                 "(kinematics only; False: the belt stands still).")
+
+    def _check(self):
+        if self.mode_cutoff < self.upper_frequency:
+            raise TreadexError(f"belt.mode_cutoff: must be at least the upper frequency "
+                               f"({self.upper_frequency:g} Hz), got {self.mode_cutoff!r} Hz")
+
+    def parameters(self, circumference, tread_width):
+        """The :class:`~core.response.belt.Belt` of this design on a tread band of ``circumference`` and ``tread_width`` [m]."""
+        import math
+
+        return Belt(model=self.model, radius=self.radius if self.radius is not None else circumference / (2 * math.pi),
+                    width=self.width if self.width is not None else tread_width, mass_per_area=self.mass_per_area,
+                    bending_x=self.bending_x, bending_y=self.bending_y, bending_xy=self.bending_xy,
+                    tension_x=self.tension_x, tension_y=self.tension_y, foundation=self.foundation,
+                    loss_factor=self.loss_factor, loss_exponent=self.loss_exponent,
+                    loss_reference_frequency=self.loss_reference_frequency)
+
+
 _SECTIONS = {
     "tread": TreadDesign,
     "footprint": FootprintDesign,
@@ -422,6 +520,7 @@ _SECTIONS = {
     "analysis": AnalysisDesign,
     "mechanics": MechanicsDesign,
     "calculator": CalculatorDesign,
+    "belt": BeltDesign,
 }
 
 
@@ -432,7 +531,7 @@ class Design:
 
     Attributes
     ----------
-    tread, footprint, road, operating, compound, analysis, mechanics, calculator
+    tread, footprint, road, operating, compound, analysis, mechanics, calculator, belt
         The sections (see each class). ``compound`` is a
         :class:`core.rolling.run.TreadCompound`; ``mechanics.section`` a
         :class:`core.mechanics.section.TreadSection`.
@@ -449,6 +548,7 @@ class Design:
     analysis: AnalysisDesign = field(default_factory=AnalysisDesign)
     mechanics: MechanicsDesign = field(default_factory=MechanicsDesign)
     calculator: CalculatorDesign = field(default_factory=CalculatorDesign)
+    belt: BeltDesign = field(default_factory=BeltDesign)
     units: str = "SI"
 
     def __post_init__(self):
@@ -464,6 +564,8 @@ class Design:
         body = {"format": FORMAT, "version": VERSION, "units": self.units}
         for name in _SECTIONS:
             body[name] = encode(getattr(self, name), embed)
+        if self.belt == BeltDesign():  # the belt came after version 2's first files: a default one is left out,
+            del body["belt"]           # so those files and their design keys stay as they were
         return body
 
     def to_json(self, indent=1):

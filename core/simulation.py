@@ -17,6 +17,9 @@ The stages run in the pipeline's order, each cached in the process's shared
    re-times the cached roll (:meth:`~core.rolling.run.RollingRun.at_speed`), and a
    new road reuses the tread-side sums of the last roll of the same tread and patch.
 
+:func:`respond` adds the belt's response to a design's roll (:mod:`core.response`), cached
+on the design's key.
+
 Every stage records the warnings it gave; :func:`simulate` gives them again on
 every call (cached or not) and lists them in :attr:`Simulation.notes`, so the same
 design always says the same things.
@@ -208,6 +211,57 @@ def simulate(design, cache=None, progress=None, warn=True):
                       notes=tuple(sorted(m.splitlines()[0] for m in unique)), contact_road=contact_road)
 
 
+def respond(design, cache=None, warn=True):
+    """The belt's response to a design's roll: the one path from a design to its tire response.
+
+    The design is simulated (:func:`simulate`, cached), and its roll drives the belt of
+    ``design.belt`` (:func:`core.response.response.belt_response`); the response is
+    cached in the shared :data:`core.cache.RESULTS` on the design's key (which holds the belt).
+
+    Parameters
+    ----------
+    design : Design
+    cache : core.cache.ResultCache, optional
+        Where the results are kept (default: the process's shared cache).
+    warn : bool, default True
+        As in :func:`simulate`.
+
+    Returns
+    -------
+    tuple
+        ``(simulation, response)``: the :class:`Simulation` and its
+        :class:`~core.response.response.BeltResponse`.
+
+    Examples
+    --------
+    >>> design = Design().replace({"road.kind": "smooth", "tread.element_size": 4e-3, "belt.model": "ring",
+    ...                            "analysis.upper_frequency": 1500.0})
+    >>> simulation, response = respond(design)
+    >>> response.belt.model, response.modes.lateral_orders.tolist()
+    ('ring', [0])
+    """
+    from .response.response import Radiation, belt_response
+
+    cache = RESULTS if cache is None else cache
+    simulation = simulate(design, cache=cache, warn=warn)
+    belt = design.belt
+    pattern = simulation.pattern
+
+    def build():
+        try:
+            return belt_response(simulation.result, belt.parameters(pattern.circumferential_length, pattern.width),
+                                 belt.mode_cutoff, belt.upper_frequency, lateral=belt.point_lateral,
+                                 radiation=Radiation(belt.radiation_length, belt.radiation_efficiency,
+                                                     belt.horn_gain_db),
+                                 max_circumferential_order=belt.max_circumferential_order,
+                                 max_lateral_order=belt.max_lateral_order, rotation=belt.rotation)
+        except TreadexError as exc:
+            message = str(exc)
+            raise TreadexError(message if message.startswith(("belt.", "footprint")) else f"belt: {message}") from None
+
+    return simulation, cache.get("response:" + canonical_digest({"design": design.key}), build)
+
+
 def _staged(cache, stage, key, build, notes, record=True):
     """A stage's value from the cache (or built), adding the warnings it gave to ``notes``.
 
@@ -303,7 +357,8 @@ def saved_tread(file):
     layout = PitchLayout(sequence=pattern.pitch_sequence or "M" * len(lengths), lengths_m=lengths,
                          circumference_m=pattern.circumferential_length)
     return TreadImageResult(pattern=pattern, contact=pattern.IT.astype(bool), pixel_t=pattern.T.astype(np.float32),
-                            pixel_size=(pattern.dx, pattern.dy), regions=None, threshold=float("nan"), layout=layout)
+                            pixel_size=(pattern.dx, pattern.dy), regions=None, threshold=float("nan"), layout=layout,
+                            method="saved")
 
 
 def build_footprint(footprint, element_size, element_width):

@@ -1,6 +1,7 @@
 """Render the manual's figures: the leading-edge spectrum of the app's opening design, a pitch sequence
-before and after optimisation (docs/pitch.md), and a speed sweep's Campbell diagram and an A/B comparison
-(docs/sweeps.md).
+before and after optimisation (docs/pitch.md), a speed sweep's Campbell diagram and an A/B comparison
+(docs/sweeps.md), the belt response of two library treads (docs/response.md), and the segmentation methods
+on a photo-like and a print-like tread image (docs/tread.md).
 
     .venv/bin/python docs/make_figures.py
 
@@ -33,6 +34,8 @@ FIGURE = ROOT / "docs" / "spectrum.png"
 PITCH_FIGURE = ROOT / "docs" / "pitch.png"
 CAMPBELL_FIGURE = ROOT / "docs" / "sweep-campbell.png"
 COMPARE_FIGURE = ROOT / "docs" / "sweep-compare.png"
+RESPONSE_FIGURE = ROOT / "docs" / "response.png"
+TREAD_METHODS_FIGURE = ROOT / "docs" / "tread-methods.png"
 #: The speeds of the Campbell diagram [km/h] (A:B:K as `treadex sweep --vary` takes them).
 CAMPBELL_SPEEDS = "30:130:21"
 
@@ -184,6 +187,120 @@ def comparison_figure(dataset):
     return column(top, bottom)
 
 
+def response_designs():
+    """Two library treads on a smooth road (the tread's excitation alone), the default plate belt."""
+    a = Design().replace("road.kind", "smooth")
+    return {"summer-4rib": a, "block-tiebar": a.replace("tread", TreadDesign(pattern="block-tiebar"))}
+
+
+def response_figure(responses):
+    """Two rows: the leading edge's radial velocity per 1/3-octave band, and the vertical spindle force spectra."""
+    from bokeh.layouts import column
+    from bokeh.models import FactorRange
+    from bokeh.plotting import figure
+    from bokeh.transform import dodge
+
+    colours = ("grey", "darkorange")
+    first = next(iter(responses.values()))
+    bands = [f"{c:g}" for c in first.centres]
+    top = figure(width=900, height=300, x_range=FactorRange(*bands), toolbar_location=None,
+                 x_axis_label="1/3-octave band [Hz]", y_axis_label="dB re 1e-9 m/s",
+                 title="Belt radial velocity at the leading edge (Kropp's plate, "
+                       f"{first.modes.count} modes up to {first.modes.cutoff:g} Hz; 4 kN, 80 km/h, smooth road)")
+    for k, ((name, response), colour) in enumerate(zip(responses.items(), colours)):
+        levels = response.velocity_levels("leading").level_db
+        shown = np.where(np.isfinite(levels), levels, np.nan)
+        top.vbar(x=dodge("band", -0.2 + 0.4 * k, range=top.x_range), top="level", width=0.38, color=colour,
+                 legend_label=f"{name}: overall {response.overall_velocity_level:.1f} dB",
+                 source={"band": bands, "level": shown})
+    loudest = max(float(np.max(r.velocity_levels("leading").level_db)) for r in responses.values())
+    top.y_range.start = loudest - 90  # lower bands are numerical dust of a constant total force
+    top.xaxis.major_label_orientation = 0.9
+    top.legend.location = "top_left"
+    bottom = figure(width=900, height=280, x_range=(0, first.upper_frequency), y_axis_type="log",
+                    toolbar_location=None, x_axis_label="frequency [Hz]", y_axis_label="amplitude [N]",
+                    title="Vertical spindle force (the foundation's resultant on the rim)")
+    for (name, response), colour in zip(responses.items(), colours):
+        spectrum = response.spindle_force_spectrum()
+        keep = (spectrum.frequency > 0) & (spectrum.frequency <= response.upper_frequency) & (spectrum.values > 0)
+        bottom.line(spectrum.frequency[keep], spectrum.values[keep], color=colour, line_width=1.2,
+                    legend_label=f"{name}: peak {response.spindle_force_peak:.0f} Hz")
+    bottom.legend.location = "top_right"
+    return column(top, bottom)
+
+
+def render_response_figure():
+    """docs/response.png: two library treads through the one path, core.simulation.respond."""
+    from core.simulation import respond
+
+    responses = {name: respond(design, warn=False)[1] for name, design in response_designs().items()}
+    screenshot(response_figure(responses), RESPONSE_FIGURE, size=(940, 620))
+    return responses
+
+
+def tread_methods(names=("photo-summer", "print-summer"), methods=("otsu", "local", "ridge")):
+    """{pattern: (analysed grey, {method: TreadImageResult})}: each library image through every method of the one pipeline."""
+    from core.tread.library import analyse_pattern, pattern_options
+    from core.tread.image import decode_tread_image
+    from core.tread.pipeline import prepare_image
+
+    found = {}
+    for name in names:
+        path, options = pattern_options(name)
+        prepared = prepare_image(decode_tread_image(path), invert=options.get("invert", False),
+                                 deskew=options.get("deskew", False), crop=options.get("crop", "none"))
+        found[name] = (prepared.image.grey, {m: analyse_pattern(name, method=m, element_size=2e-3) for m in methods})
+    return found
+
+
+def tread_methods_figure(found, panel_width=300):
+    """One row per image, one panel per method: the analysed image, its grooves tinted and outlined, the quality."""
+    from PIL import Image, ImageDraw, ImageFont
+    from skimage.transform import resize
+
+    from core.tread.segmentation import segmentation_outline
+
+    font = ImageFont.load_default(size=15)
+    rows = []
+    for name, (grey, results) in found.items():
+        panels = [(grey, None, f"{name} (deskewed, cropped)")]
+        panels += [(grey, r, f"{m}: quality {r.quality:.2f}") for m, r in results.items()]
+        tiles = []
+        for image, result, caption in panels:
+            rgb = np.repeat(image[..., None], 3, axis=2)
+            if result is not None:
+                groove = ~result.contact
+                rgb[groove] = 0.55 * rgb[groove] + 0.45 * np.array([0.1, 0.35, 1.0])  # grooves tinted blue
+                rgb[segmentation_outline(result.contact)] = (1.0, 0.15, 0.1)  # the boundary in red
+            height = int(round(panel_width * image.shape[0] / image.shape[1]))
+            small = resize(rgb, (height, panel_width), order=1, anti_aliasing=True)
+            tile = Image.new("RGB", (panel_width, height + 24), "white")
+            tile.paste(Image.fromarray(np.rint(np.clip(small, 0, 1) * 255).astype(np.uint8)), (0, 24))
+            ImageDraw.Draw(tile).text((4, 3), caption, fill="black", font=font)
+            tiles.append(tile)
+        row = Image.new("RGB", (sum(t.width for t in tiles) + 8 * (len(tiles) - 1), max(t.height for t in tiles)),
+                        "white")
+        x = 0
+        for tile in tiles:
+            row.paste(tile, (x, 0))
+            x += tile.width + 8
+        rows.append(row)
+    sheet = Image.new("RGB", (max(r.width for r in rows), sum(r.height for r in rows) + 10 * (len(rows) - 1)),
+                      "white")
+    y = 0
+    for row in rows:
+        sheet.paste(row, (0, y))
+        y += row.height + 10
+    return sheet
+
+
+def render_tread_methods_figure():
+    """docs/tread-methods.png: the photo-like and print-like library images through otsu, local and ridge."""
+    found = tread_methods()
+    tread_methods_figure(found).save(TREAD_METHODS_FIGURE)
+    return found
+
+
 def screenshot(plot, path, size=(940, 460)):
     """Save ``plot`` as a PNG with Debian's chromium."""
     from bokeh.io import save
@@ -224,5 +341,10 @@ if __name__ == "__main__":
     screenshot(comparison_figure(compared), COMPARE_FIGURE, size=(940, 620))
     print(f"{COMPARE_FIGURE}: overall level change {float(compared.overall_level_change):+.2f} dB, tonal peak "
           f"{float(compared.tonal_peak_level_change):+.2f} dB")
+    for name, response in render_response_figure().items():
+        print(f"{RESPONSE_FIGURE}: {name}: overall velocity level {response.overall_velocity_level:.1f} dB re 1e-9 "
+              f"m/s, radiated-power proxy {response.radiated_power_level:.1f} dB re 1 pW")
+    for name, (_, results) in render_tread_methods_figure().items():
+        print(f"{TREAD_METHODS_FIGURE}: {name}: " + ", ".join(f"{m} quality {r.quality:.3f}" for m, r in results.items()))
     print(f"{PITCH_FIGURE}: {result.sequence}: tonal peak {summary['before']['tonal_peak']:.4f} -> "
           f"{summary['after']['tonal_peak']:.4f} ({result.evaluations:,} evaluations, {result.wall_s:.1f} s)")

@@ -221,6 +221,65 @@ def depth_scan16():
     return np.rint(noisy * 65535).astype(np.uint16), meta
 
 
+def _summer_strip(pitches):
+    """``pitches`` pitches of ``summer-4rib`` one after the other (True on contact), and their sipes."""
+    pixels, meta = summer_4rib()
+    contact = np.tile(pixels > 127, (pitches, 1))
+    x, y = _grid(meta["length_mm"] * pitches, meta["width_mm"])
+    sipes = np.zeros(x.shape, dtype=bool)
+    for lo, hi in ((44.0, 76.0), (84.0, 116.0)):  # as in summer_4rib: 0.5 mm, 3 mm short of the walls
+        inside = (y > lo + 3) & (y < hi - 3)
+        sipes |= inside & (_periodic_band(x, 7.5, 0.5, 30.0) | _periodic_band(x, 22.5, 0.5, 30.0))
+    return contact, sipes, meta
+
+
+def photo_summer():
+    """A photograph-like image of four pitches of summer-4rib: light from the left, vignetting, noise, JPEG, 3°."""
+    from .realistic import photo_like
+
+    contact, _, base = _summer_strip(4)
+    image = photo_like(contact, seed=SEED, rotation_deg=3.0, margin_px=24)
+    meta = {
+        "description": "Photograph-like image of an unwrapped summer-4rib strip (four 30 mm pitches): light falling "
+        "off from the left, vignetting, sensor noise, blur, JPEG, turned 3 degrees, a dark table around it.",
+        "width_mm": base["width_mm"],
+        "length_mm": 4 * base["length_mm"],
+        "mode": "image",
+        "method": "auto",
+        "deskew": True,
+        "crop": "auto",
+        "tire_size": "205/55R16",
+        "annotations": [],
+        "truth": {"pattern": "summer-4rib", "pitches": 4, "rotation_deg": image.rotation_deg,
+                  "margin_px": image.margin_px, "groove_centres_mm": [40.0, 80.0, 120.0]},
+    }
+    return image.pixels, meta
+
+
+def print_summer():
+    """An ink print of four pitches of summer-4rib: blotchy ink, paper texture, specks, dotted sipes, −2°."""
+    from .realistic import print_like
+
+    contact, sipes, base = _summer_strip(4)
+    image = print_like(contact, seed=SEED, rotation_deg=-2.0, margin_px=24, dotted=sipes)
+    meta = {
+        "description": "Ink footprint of a summer-4rib strip (four 30 mm pitches) scanned from paper: blotchy ink, "
+        "paper texture, ink holes and stray specks, closed sipes printed as dotted lines, turned -2 degrees.",
+        "width_mm": base["width_mm"],
+        "length_mm": 4 * base["length_mm"],
+        "mode": "image",
+        "invert": True,
+        "method": "auto",
+        "deskew": True,
+        "crop": "auto",
+        "tire_size": "205/55R16",
+        "annotations": [],
+        "truth": {"pattern": "summer-4rib", "pitches": 4, "rotation_deg": image.rotation_deg,
+                  "margin_px": image.margin_px, "groove_centres_mm": [40.0, 80.0, 120.0]},
+    }
+    return image.pixels, meta
+
+
 #: Library name → generating function.
 PATTERNS = {
     "summer-4rib": summer_4rib,
@@ -230,6 +289,8 @@ PATTERNS = {
     "variable-pitch": variable_pitch,
     "slick": slick,
     "depth-scan16": depth_scan16,
+    "photo-summer": photo_summer,
+    "print-summer": print_summer,
 }
 
 

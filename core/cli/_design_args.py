@@ -73,8 +73,15 @@ TREAD = (
     Setting("element-mm", "element_size", f"element size of the computation grid [mm] ({DEFAULT})", MM, "mm", P),
     Setting("invert", "invert", "dark is contact (ink footprints); --no-invert: bright is contact", type=FLAG),
     Setting("depth-map", "depth_map", "grey = rubber height / tread depth", type=FLAG),
-    Setting("threshold", "threshold", "grey threshold in [0, 1] (default Otsu; a depth map: its contact level)",
-            type=_unit_interval),
+    Setting("method", "method", "segmentation: otsu (one global threshold), local (flattened light, adaptive), "
+            "ridge (dark groove lines: photographs) or auto (the best by quality) (default: the pattern's, else otsu)",
+            type=str, metavar="METHOD"),
+    Setting("threshold", "threshold", "grey threshold in [0, 1] (default: the method's own; local and ridge: of the "
+            "flattened grey; a depth map: its contact level)", type=_unit_interval),
+    Setting("deskew", "deskew", "turn the image to the rolling direction of its circumferential grooves "
+            "(reports rotation_deg)", type=FLAG),
+    Setting("crop", "crop", "auto: drop the background margins around the tread band (reports the crop box; "
+            "--width-mm/--length-mm are then the band's); none", type=str, metavar="auto|none"),
     Setting("cleanup-mm2", "cleanup_area", f"specks and holes up to this area are removed [mm²] ({DEFAULT})",
             MM**2, "mm²"),
     Setting("it-threshold", "it_threshold", f"contact fraction at which IT = 1 ({DEFAULT})", type=_unit_interval),
@@ -145,6 +152,35 @@ COMPOUND = (
             MEGAPASCAL, "MPa", P),
     Setting("tread-density", "density", f"tread mass density [kg/m³] ({DEFAULT})", 1.0, "kg/m³", P),
     Setting("tread-depth-mm", "depth", f"tread depth h [mm] ({DEFAULT}: the paper's 0.3 in)", MM, "mm", P),
+)
+
+
+#: The belt's options (`treadex response`, `treadex design`): --belt-STEM sets belt.FIELD (SI; lengths in mm).
+BELT = (
+    Setting("radius-mm", "radius", "belt radius R [mm] (default: the tread band's circumference / 2π)",
+            MM, "mm"),
+    Setting("width-mm", "width", "belt width b [mm] (default: the tread width)", MM, "mm"),
+    Setting("mass-per-area", "mass_per_area", f"mass per area m'' [kg/m²] ({DEFAULT})", unit="kg/m²"),
+    Setting("bending-x", "bending_x", f"circumferential bending stiffness B_x [N·m] ({DEFAULT})", unit="N·m"),
+    Setting("bending-y", "bending_y", f"lateral bending stiffness B_y [N·m] ({DEFAULT})", unit="N·m"),
+    Setting("bending-xy", "bending_xy", f"twisting bending stiffness B_xy [N·m] ({DEFAULT})", unit="N·m"),
+    Setting("tension-x", "tension_x", f"circumferential tension T_x [N/m] ({DEFAULT})", unit="N/m"),
+    Setting("tension-y", "tension_y", f"lateral tension T_y [N/m] ({DEFAULT})", unit="N/m"),
+    Setting("foundation", "foundation", f"foundation stiffness per area s [N/m³] ({DEFAULT})", unit="N/m³"),
+    Setting("loss-factor", "loss_factor", f"loss factor η ({DEFAULT})"),
+    Setting("loss-exponent", "loss_exponent", f"η(f) = η·(f/f_ref)^exponent, [-1, 1] ({DEFAULT})"),
+    Setting("loss-reference-hz", "loss_reference_frequency", f"f_ref of the loss law [Hz] ({DEFAULT})", unit="Hz"),
+    Setting("fmax", "upper_frequency", f"upper frequency of the outputs [Hz] ({DEFAULT})", unit="Hz"),
+    Setting("mode-cutoff", "mode_cutoff", f"modes up to this natural frequency are summed [Hz] ({DEFAULT})",
+            unit="Hz"),
+    Setting("point-lateral-mm", "point_lateral", f"lateral position of the output points [mm] ({DEFAULT})",
+            MM, "mm"),
+    Setting("radiation-length-mm", "radiation_length", "arc of the belt counted by the radiated-power proxy "
+            f"[mm] ({DEFAULT})", MM, "mm"),
+    Setting("radiation-efficiency", "radiation_efficiency", f"radiation efficiency σ ({DEFAULT})"),
+    Setting("horn-gain-db", "horn_gain_db", f"horn-effect gain of the radiated power [dB] ({DEFAULT})", unit="dB"),
+    Setting("rotation", "rotation", "the belt's material moves through the patch: its waves are Doppler-shifted by "
+            f"±n·V/R (kinematics only) ({DEFAULT})", type=FLAG),
 )
 
 
@@ -241,6 +277,14 @@ def add_design_options(parser):
     run.add_argument("--start-row", type=int, help=f"tread row at the leading edge at t = 0 ({DEFAULT})"
                      ).design_field = ("operating", "start_row", 1.0, "")
     add_units_option(run, default=None, help="unit system of the printed values (default: the project's, else si)")
+
+
+def add_belt_options(parser):
+    """``--belt plate|ring`` and the ``--belt-…`` options of the belt the excitation drives (:mod:`core.response`)."""
+    parser.add_argument("--belt", choices=("plate", "ring"), default=None,
+                        help="belt model: plate (lateral modes) or ring (laterally uniform) (default: the project's, "
+                        "else plate)")
+    _add(parser, BELT, "belt-", "belt")
 
 
 # --------------------------------------------------------------------------- reading the options
@@ -449,6 +493,16 @@ def load_project(path, flag="--project"):
         if message.startswith((str(path), "project:")):
             raise
         raise TreadexError(f"{path}: {message}") from None
+
+
+def belt_from_args(args, design):
+    """``design`` with the belt options given applied (each checked as typed); unchanged without belt options."""
+    from ..design import BeltDesign
+
+    changes = {f"belt.{name}": value for name, value in _given(args, BELT, "belt-", BeltDesign).items()}
+    if getattr(args, "belt", None) is not None:
+        changes["belt.model"] = args.belt
+    return design.replace(changes) if changes else design
 
 
 def design_from_args(args):

@@ -7,7 +7,7 @@ given to ``treadex roll`` directly: both run the one :class:`~core.design.Design
 import sys
 
 from ._common import DesignHelpFormatter, add_json_option, emit_json
-from ._design_args import add_design_options, design_from_args
+from ._design_args import add_belt_options, add_design_options, belt_from_args, design_from_args
 
 EPILOG = """examples:
   treadex design summer-4rib --load-n 4000 --speed-kmh 80 --road-kind smooth --out smooth.treadex.json
@@ -30,13 +30,14 @@ def register(subparsers):
         formatter_class=DesignHelpFormatter,
     )
     add_design_options(parser)
+    add_belt_options(parser.add_argument_group("belt of `treadex response`"))
     parser.add_argument("--out", metavar="FILE.treadex.json", required=True, help="project file to write")
     add_json_option(parser)
     parser.set_defaults(run=run)
 
 
 def run(args):
-    design = design_from_args(args)
+    design = belt_from_args(args, design_from_args(args))
     path = design.save(args.out)
     if args.json:
         emit_json({"out": str(path), "design_key": design.key, "tread": design.tread.name})

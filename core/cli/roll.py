@@ -158,6 +158,7 @@ def run(args):
         "nyquist_hz": kin.nyquist,
         "frequency_resolution_hz": kin.frequency_resolution,
         "rotation_frequency_hz": kin.rotation_frequency,
+        "segmentation": simulation.tread.segmentation(),  # method, threshold, quality, rotation_deg, crop_box
         "pitch_count": roll.tread.pitch_count,
         "pitch_frequency_hz": roll.pitch_frequency,
         **lines,

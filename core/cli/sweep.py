@@ -48,6 +48,9 @@ def register(subparsers):
     sweep.add_argument("--frequency-step", type=bounded_float(1e-6, 1e5, " Hz"),
                        help="bin width of the kept spectra [Hz] (default the upper frequency / 500)")
     sweep.add_argument("--zone", default="leading", help="zone of the scalar metrics (default leading)")
+    sweep.add_argument("--metrics", metavar="NAME,NAME", default=None,
+                       help="scalar metrics to keep, comma-separated (default: all but equilibrium_error and the belt "
+                       "response's overall_velocity_level, radiated_power_proxy, spindle_force_peak_frequency)")
     engine = sweep.add_mutually_exclusive_group()
     engine.add_argument("--workers", type=bounded_int(1, 256),
                         help="processes of the local Dask cluster (default one per core; 1: in this process)")
@@ -95,7 +98,8 @@ def run(args):
     bar = None if args.no_progress else _progress_bar()
     started = time.perf_counter()
     try:
-        dataset = run_sweep(base, axes, zipped=args.zip, zone=args.zone, spectra=args.spectra,
+        metrics = None if args.metrics is None else [m.strip() for m in args.metrics.split(",") if m.strip()]
+        dataset = run_sweep(base, axes, metrics, zipped=args.zip, zone=args.zone, spectra=args.spectra,
                             frequency_step=args.frequency_step, workers=args.workers, scheduler=args.scheduler,
                             out=args.out, resume=args.resume, progress=bar)
     finally:

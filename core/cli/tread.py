@@ -14,6 +14,7 @@ EPILOG = """examples:
   treadex tread block-tiebar --element-mm 2 --out tread.npz --preview tread.png
   treadex tread scan.png --width-mm 160 --annotations ribs.json --tire-size 205/55R16
   treadex tread footprint.jpg --width-mm 150 --invert --threshold 0.4
+  treadex tread photo.jpg --width-mm 160 --method auto --deskew --crop auto --json
   treadex tread --list
 
 orientation: image rows are the rolling direction, the top row enters the contact
@@ -76,7 +77,7 @@ def run(args):
     if args.save_annotations and result.regions is not None:
         save_annotations(args.save_annotations, result.regions.regions)
     report = pattern.summary()
-    report["threshold"] = result.threshold
+    report.update(result.segmentation())  # method, threshold, quality, rotation_deg, crop_box
     report["pixel_size_mm"] = [v * 1e3 for v in result.pixel_size]
     report["image_shape"] = list(result.contact.shape)
     report["rib_factor_law"] = law.name
@@ -89,6 +90,11 @@ def run(args):
     out.write(f"image          {report['image_shape'][0]} x {report['image_shape'][1]} px, "
               f"pixel {report['pixel_size_mm'][0]:.4g} x {report['pixel_size_mm'][1]:.4g} mm, "
               f"{'contact level' if settings.depth_map else 'threshold'} {result.threshold:.4g}\n")
+    if not settings.depth_map:
+        out.write(f"segmentation   {result.method}, threshold {result.threshold:.4g}, quality {result.quality:.3f}"
+                  + (f"; turned back {result.rotation_deg:.2f} deg" if settings.deskew else "")
+                  + (f"; tread band rows {result.crop_box[0]}..{result.crop_box[1]}, columns "
+                     f"{result.crop_box[2]}..{result.crop_box[3]} px" if result.crop_box is not None else "") + "\n")
     out.write(f"element grid   {pattern.shape[0]} x {pattern.shape[1]}, "
               f"element {report['element_size_mm'][0]:.4g} x {report['element_size_mm'][1]:.4g} mm "
               "(rows = rolling direction, row 0 enters first)\n")

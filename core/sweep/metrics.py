@@ -40,10 +40,16 @@ SCALARS = {
     "pitch_frequency": ("Hz", "pitch-passing frequency of the mean pitch, pitch count × rotation frequency"),
     "rotation_frequency": ("Hz", "wheel rotation frequency V / C"),
     "frequency_resolution": ("Hz", "line spacing of the run's spectra, 1 / duration"),
+    "overall_velocity_level": ("dB re 1e-9 m/s", "belt response (core.simulation.respond): energy sum of the radial "
+                                                 "velocity's 1/3-octave bands, averaged over the patch points"),
+    "radiated_power_proxy": ("dB re 1 pW", "belt response: ρ0·c0·σ·∫⟨v²⟩dA near the patch, summed over the lines"),
+    "spindle_force_peak_frequency": ("Hz", "belt response: the largest line of the vertical spindle force"),
 }
+#: Metrics of the belt's response: computed only when asked for (each point then drives the belt too).
+RESPONSE_METRICS = ("overall_velocity_level", "radiated_power_proxy", "spindle_force_peak_frequency")
 #: Metrics computed when none are asked for: all but the equilibrium check, which rebuilds 65 frames
-#: (two thirds of the metrics' time; the rolling engine's tests hold Eq. 5 already).
-DEFAULT_METRICS = tuple(name for name in SCALARS if name != "equilibrium_error")
+#: (two thirds of the metrics' time; the rolling engine's tests hold Eq. 5 already), and the belt's response.
+DEFAULT_METRICS = tuple(name for name in SCALARS if name != "equilibrium_error" and name not in RESPONSE_METRICS)
 
 
 def checked_metrics(metrics):
@@ -136,6 +142,14 @@ def point_metrics(simulation, metrics=DEFAULT_METRICS, zone="leading", centres=N
     plain = {"pitch_frequency": run.pitch_frequency, "rotation_frequency": kinematics.rotation_frequency,
              "frequency_resolution": kinematics.frequency_resolution}
     scalars.update({name: float(value) for name, value in plain.items() if name in wanted})
+    if wanted & set(RESPONSE_METRICS):
+        from ..simulation import respond
+
+        _, response = respond(simulation.design, warn=False)
+        peak = response.spindle_force_peak
+        scalars.update({"overall_velocity_level": response.overall_velocity_level,
+                        "radiated_power_proxy": response.radiated_power_level,
+                        "spindle_force_peak_frequency": math.nan if peak is None else peak})
     scalars = {name: scalars[name] for name in metrics}
 
     zones = list(result.zone_force)

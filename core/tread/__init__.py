@@ -1,6 +1,8 @@
 """Tread: a tread image → the paper's tread pattern matrix T and its contact mask IT.
 
-The stages, each a module: :mod:`~core.tread.image` (decode, segment, scale),
+The stages, each a module: :mod:`~core.tread.image` (decode, scale), :mod:`~core.tread.geometry`
+(deskew, crop), :mod:`~core.tread.segmentation` (otsu, local, ridge, auto; the quality),
+:mod:`~core.tread.print_cleanup` (dotted sipes), :mod:`~core.tread.corrections` (brush strokes),
 :mod:`~core.tread.regions` (groove regions and rib-height annotations),
 :mod:`~core.tread.rib_factor` (T of a non-contacting rib), :mod:`~core.tread.pitch`
 (the pitch sequence around the circumference), :mod:`~core.tread.grid` (area
@@ -13,14 +15,19 @@ import lazy_loader as _lazy
 
 __getattr__, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["grid", "image", "library", "pattern", "pipeline", "pitch", "regions", "rib_factor"],
+    submodules=["corrections", "geometry", "grid", "image", "library", "pattern", "pipeline", "pitch", "print_cleanup",
+                "regions", "rib_factor", "segmentation"],
     submod_attrs={
         "image": ["DecodedImage", "decode_tread_image", "otsu_threshold"],
         "regions": ["Annotation", "GrooveRegion", "GrooveRegions", "label_grooves", "load_annotations",
                     "parse_annotations", "save_annotations"],
         "grid": ["resample_to_elements"],
         "pattern": ["TreadPattern"],
-        "pipeline": ["TreadImageResult", "analyse_tread_file", "analyse_tread_image", "tread_pattern_from_image"],
+        "pipeline": ["PreparedImage", "TreadImageResult", "analyse_tread_file", "analyse_tread_image", "prepare_image",
+                     "tread_pattern_from_image"],
+        "segmentation": ["METHODS", "Segmentation", "segment", "segmentation_outline", "segmentation_quality"],
+        "geometry": ["auto_crop_box", "deskew", "estimate_rotation"],
+        "corrections": ["Stroke", "apply_strokes", "parse_strokes"],
         "pitch": ["PitchLayout", "parse_pitch_sequence", "pitch_lengths", "tire_circumference",
                   "tire_outer_diameter"],
         "rib_factor": ["RibFactorLaw", "TableRibFactorLaw", "rib_factor_law"],

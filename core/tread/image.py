@@ -365,8 +365,7 @@ def remove_small_components(mask, max_size, connectivity=1):
     """``mask`` without its connected components of at most ``max_size`` pixels.
 
     Same result as :func:`skimage.morphology.remove_small_objects` (``max_size``
-    semantics); component sizes come from :func:`scipy.ndimage.histogram`,
-    several times faster than ``np.bincount`` on large label images, and the
+    semantics); component sizes come from one ``np.bincount`` of the labels, and the
     per-pixel lookup is skipped when nothing is small (the common case).
 
     Examples
@@ -381,8 +380,9 @@ def remove_small_components(mask, max_size, connectivity=1):
     labels, count = ndimage.label(mask, structure=structure)
     if count == 0:
         return mask
-    sizes = ndimage.histogram(labels, 1, count, count)  # pixels of labels 1..count
-    small = np.concatenate([[False], sizes <= max_size])
+    sizes = np.bincount(labels.ravel(), minlength=count + 1)  # pixels of labels 0..count
+    small = sizes <= max_size
+    small[0] = False
     if not small.any():
         return mask
     return mask & ~small[labels]

@@ -13,7 +13,8 @@ from ..units import MILLIMETRE
 
 #: Keys of a metadata file (lengths in mm, the file's unit) → options of the image pipeline (SI).
 _LENGTH_KEYS = {"width_mm": "width", "length_mm": "length", "circumference_mm": "circumference"}
-_PLAIN_KEYS = ("invert", "threshold", "image_pitch_letters", "pitch_sequence", "tire_size")
+_PLAIN_KEYS = ("invert", "threshold", "image_pitch_letters", "pitch_sequence", "tire_size", "method", "deskew",
+               "crop")
 
 
 def library_dir():

@@ -16,7 +16,12 @@ value T from a rib-factor law (:mod:`core.tread.rib_factor`).
   line); the far side's contact is the nearest contact of the pixel one step
   away from the near side. Exact for straight grooves of any pixel count; the
   median ignores the wider spots at junctions. Where there is no far side
-  (a groove open to the image edge) 2·d − 1 pixel is used.
+  (a groove open to the image edge) 2·d − 1 pixel is used. Above
+  :data:`WIDTH_PIXELS` pixels the distances are measured on a copy reduced by a
+  whole factor k (:func:`width_reduction`): widths and key points to k pixels.
+* **One pass**: every region's area, box, centroid, key point and width come from
+  sums, extremes and one sort over the labelled pixels (:func:`_describe`), so the
+  cost does not grow with the number of regions.
 * **Annotations** are keyed by a point (mm from the image's top-left corner,
   along the rows then across) rather than by id, so they survive
   re-thresholding. Each region's own key point is its deepest pixel (largest
@@ -126,7 +131,7 @@ class GrooveRegions:
         return self.t_lookup()[self.labels]
 
 
-def label_grooves(contact, pixel_size, level_codes=None, periodic=True):
+def label_grooves(contact, pixel_size, level_codes=None, periodic=True, width_pixels=None, labels=None):
     """Label the non-contacting pixels into position-ordered regions.
 
     Parameters
@@ -139,6 +144,12 @@ def label_grooves(contact, pixel_size, level_codes=None, periodic=True):
         Depth-map mode: an integer height level per pixel; a region holds one level.
     periodic : bool
         Join regions across the bottom/top edge (the band wraps around).
+    width_pixels : int, optional
+        Largest image whose widths are measured on its own pixels (default :data:`WIDTH_PIXELS`;
+        see :func:`width_reduction`) [pixels].
+    labels : tuple, optional
+        (labels, count): the 8-connected labels of the non-contacting pixels, already found
+        (the segmentation's cleanup finds them); image mode only.
 
     Returns
     -------
@@ -158,8 +169,10 @@ def label_grooves(contact, pixel_size, level_codes=None, periodic=True):
     contact = np.asarray(contact, dtype=bool)
     groove = ~contact
     structure = np.ones((3, 3), dtype=bool)
+    if labels is not None and level_codes is not None:
+        raise TreadexError("labels: a depth map's regions are labelled by level, not given")
     if level_codes is None:
-        labels, count = ndimage.label(groove, structure=structure)
+        labels, count = ndimage.label(groove, structure=structure) if labels is None else labels
         codes = None
     else:
         codes = np.asarray(level_codes)
@@ -173,9 +186,10 @@ def label_grooves(contact, pixel_size, level_codes=None, periodic=True):
     labels = labels.astype(np.int32, copy=False)
     if count == 0:
         return GrooveRegions(labels=labels, regions=(), pixel_size=tuple(pixel_size))
-    labels, count = _relabel_in_raster_order(labels, count, codes, periodic)
+    labels, count, boxes = _relabel_in_raster_order(labels, count, codes, periodic)
     return GrooveRegions(
-        labels=labels, regions=_describe(labels, count, groove, pixel_size, periodic), pixel_size=tuple(pixel_size)
+        labels=labels, pixel_size=tuple(pixel_size),
+        regions=_describe(labels, count, groove, pixel_size, periodic, width_pixels or WIDTH_PIXELS, boxes),
     )
 
 
@@ -188,7 +202,8 @@ def _relabel_in_raster_order(labels, count, codes, periodic):
     rows, cols = labels.shape
     first = np.empty(count + 1, dtype=np.int64)
     first[0] = -1
-    for index, sl in enumerate(ndimage.find_objects(labels), start=1):
+    boxes = ndimage.find_objects(labels)
+    for index, sl in enumerate(boxes, start=1):
         top = sl[0].start
         row = labels[top, sl[1]]
         first[index] = top * cols + sl[1].start + int(np.argmax(row == index))
@@ -214,7 +229,14 @@ def _relabel_in_raster_order(labels, count, codes, periodic):
     rank = np.empty(n_comp, dtype=np.int32)
     rank[np.argsort(comp_first, kind="stable")] = np.arange(n_comp, dtype=np.int32)
     lookup = rank[comp]
-    return lookup[labels], n_comp - 1
+    # the box of a merged region: the union of its parts' boxes
+    box = np.array([[sl[0].start, sl[1].start, sl[0].stop, sl[1].stop] for sl in boxes], dtype=np.int64)
+    merged = np.empty((n_comp, 4), dtype=np.int64)
+    merged[:, :2], merged[:, 2:] = np.iinfo(np.int64).max, -1
+    np.minimum.at(merged[:, :2], lookup[1:], box[:, :2])
+    np.maximum.at(merged[:, 2:], lookup[1:], box[:, 2:])
+    boxes = [(slice(a, c), slice(b, d)) for a, b, c, d in merged[1:].tolist()]
+    return lookup[labels], n_comp - 1, boxes
 
 
 def _ridge(distance):
@@ -230,6 +252,33 @@ def _ridge(distance):
     return ridge
 
 
+def _distance_bound(groove, pixel_size, block=8):
+    """An upper bound of the distance to contact over the groove pixels, without a distance transform [m].
+
+    The nearest contact of a pixel is at most as far as the nearest one in its own row or
+    in its own column (running maxima of the contact indices). It is found on a copy reduced
+    by ``block`` in which a block is contact only when all its pixels are, so the copy's
+    contact is part of the image's and the bound holds after adding one block diagonal.
+    """
+    dx, dy = pixel_size
+    rows, cols = groove.shape
+    padded = np.pad(groove, ((0, -rows % block), (0, -cols % block)), mode="edge")
+    coarse = padded.reshape(padded.shape[0] // block, block, padded.shape[1] // block, block).any(axis=(1, 3))
+    if coarse.all():
+        return math.hypot(rows * dx, cols * dy)
+
+    def along(axis):
+        size = coarse.shape[axis]
+        index = np.arange(size).reshape((size, 1) if axis == 0 else (1, size))
+        before = np.maximum.accumulate(np.where(coarse, -size, index), axis=axis)
+        after = np.flip(np.minimum.accumulate(np.flip(np.where(coarse, 2 * size, index), axis=axis), axis=axis),
+                        axis=axis)
+        return np.minimum(index - before, after - index)
+
+    steps = np.minimum(along(1) * dy, along(0) * dx) * block
+    return float(steps[coarse].max()) + block * math.hypot(dx, dy)
+
+
 def _ridge_widths(groove, pixel_size, periodic=True):
     """Distance to contact, the ridge, and the local groove width at each ridge pixel.
 
@@ -242,16 +291,17 @@ def _ridge_widths(groove, pixel_size, periodic=True):
     dx, dy = pixel_size
     rows = groove.shape[0]
     # The band is periodic along the rows: measure on it wrapped by enough rows that a wall
-    # across the seam is seen. Without the wrap, distances can only be longer, so twice the
-    # largest of them (plus a pixel) bounds the reach of the width measurement.
+    # across the seam is seen. Twice the largest distance (plus a pixel) bounds the reach of the
+    # width measurement; a bound of it from running maxima spares a second distance transform.
     pad = 0
     if periodic:
-        unwrapped = ndimage.distance_transform_edt(groove, sampling=(dx, dy))
-        pad = min(rows, int(math.ceil((2 * unwrapped.max() + 2 * dx) / dx)) + 1)
+        reach = min(_distance_bound(groove, pixel_size), rows * dx)
+        pad = min(rows, int(math.ceil((2 * reach + 2 * dx) / dx)) + 1)
     wrapped = np.concatenate([groove[rows - pad :], groove, groove[:pad]])
-    distance, (near_r, near_c) = ndimage.distance_transform_edt(
-        wrapped, sampling=(dx, dy), return_indices=True
-    )
+    near_r, near_c = ndimage.distance_transform_edt(wrapped, sampling=(dx, dy), return_distances=False,
+                                                    return_indices=True)
+    r_all, c_all = np.indices(wrapped.shape, sparse=True)
+    distance = np.hypot((r_all - near_r) * dx, (c_all - near_c) * dy)
     ridge = _ridge(distance)
     r, c = np.nonzero(ridge)
     qr, qc = near_r[r, c], near_c[r, c]
@@ -275,36 +325,99 @@ def _ridge_widths(groove, pixel_size, periodic=True):
     return distance[pad : pad + rows], widths[pad : pad + rows]
 
 
-def _describe(labels, count, groove, pixel_size, periodic=True):
-    """Area, bbox, centroid, deepest point and width of each region."""
+#: Largest image whose groove widths and key points are measured on its own pixels; a larger one is
+#: measured on a copy reduced by the smallest whole factor that brings it within this [pixels].
+WIDTH_PIXELS = 2**21
+
+
+def width_reduction(shape, max_pixels=WIDTH_PIXELS):
+    """Whole factor k by which an image of ``shape`` is reduced for the width measurement (1: not reduced).
+
+    Examples
+    --------
+    >>> width_reduction((1400, 1400)), width_reduction((2048, 2048)), width_reduction((4096, 4096))
+    (1, 2, 3)
+    """
+    return max(1, int(math.ceil(math.sqrt(shape[0] * shape[1] / max_pixels) - 1e-9)))
+
+
+def _reduced(groove, k):
+    """The groove mask reduced by ``k`` (a k × k block is groove when at least half its pixels are)."""
+    rows, cols = groove.shape
+    padded = np.pad(groove, ((0, -rows % k), (0, -cols % k)), mode="edge") if rows % k or cols % k else groove
+    count = np.zeros((padded.shape[0] // k, padded.shape[1] // k), dtype=np.uint16)
+    for i in range(k):  # k² strided views: no k-fold reshape copy of the image
+        for j in range(k):
+            count += padded[i::k, j::k]
+    return count * 2 >= k * k
+
+
+def _describe(labels, count, groove, pixel_size, periodic=True, max_pixels=WIDTH_PIXELS, boxes=None):
+    """Area, bbox, centroid, deepest point and width of every region, in one pass over the labels.
+
+    Every statistic is a sum, an extreme or an order statistic per label of the groove
+    pixels (``bincount``, ``find_objects`` and one sort), so the cost does not grow with
+    the number of regions. Distances and ridge widths come from the groove mask reduced
+    by :func:`width_reduction` (not reduced up to :data:`WIDTH_PIXELS` pixels).
+    """
     from scipy import ndimage
 
     dx, dy = pixel_size
-    distance, ridge_width = _ridge_widths(groove, pixel_size, periodic)
-    pixel = math.sqrt(dx * dy)
-    regions = []
-    for index, sl in enumerate(ndimage.find_objects(labels), start=1):
-        inside = labels[sl] == index
-        r, c = np.nonzero(inside)
-        local = distance[sl][inside]
-        # key point: the deepest pixel; among equally deep ones, the nearest the centroid
-        deep = np.flatnonzero(local >= local.max() * (1 - 1e-9))
-        deepest = int(deep[np.argmin((r[deep] - r.mean()) ** 2 * dx**2 + (c[deep] - c.mean()) ** 2 * dy**2)])
-        on_ridge = ridge_width[sl][inside]
-        on_ridge = on_ridge[np.isfinite(on_ridge)]
-        width = float(np.median(on_ridge)) if on_ridge.size else 2 * float(local[deepest]) - pixel
-        r0, c0 = sl[0].start, sl[1].start
-        regions.append(
-            GrooveRegion(
-                id=index,
-                area_m2=float(r.size * dx * dy),
-                bbox_m=(r0 * dx, c0 * dy, sl[0].stop * dx, sl[1].stop * dy),
-                centroid_m=(float((r.mean() + r0 + 0.5) * dx), float((c.mean() + c0 + 0.5) * dy)),
-                point_m=(float((r[deepest] + r0 + 0.5) * dx), float((c[deepest] + c0 + 0.5) * dy)),
-                width_m=max(width, pixel),
-            )
+    k = width_reduction(labels.shape, max_pixels)
+    measured = groove if k == 1 else _reduced(groove, k)
+    distance, ridge_width = _ridge_widths(measured, (k * dx, k * dy), periodic)
+    pixel = math.sqrt(dx * dy) * k
+    inside = labels > 0
+    label = labels[inside].astype(np.intp)  # raster order, as np.nonzero's
+    r, c = np.nonzero(inside)
+    if k == 1:
+        depth, local_width = distance[inside], ridge_width[inside]
+    else:  # each pixel's cell of the reduced copy, by lookups along the axes (no per-pixel division)
+        rows, cols = labels.shape
+        cell = ((np.arange(rows) // k) * measured.shape[1])[r] + (np.arange(cols) // k)[c]
+        depth, local_width = np.take(distance.ravel(), cell), np.take(ridge_width.ravel(), cell)
+    boxes = ndimage.find_objects(labels, count) if boxes is None else boxes
+    # coordinates from each region's box corner: sums of whole numbers are exact in float64, so the
+    # centroid is that of the box's own coordinates, equally deep pixels at equal distances from it tie
+    # exactly, and the first in raster order wins
+    r0 = np.array([0] + [sl[0].start for sl in boxes], dtype=np.int64)
+    c0 = np.array([0] + [sl[1].start for sl in boxes], dtype=np.int64)
+    area = np.bincount(label, minlength=count + 1)[1:]
+    mean_r = (np.bincount(label, r, count + 1)[1:] - r0[1:] * area) / area
+    mean_c = (np.bincount(label, c, count + 1)[1:] - c0[1:] * area) / area
+    # key point: the deepest pixel; among equally deep ones the nearest the centroid, then the first
+    deepest_depth = np.zeros(count + 1)
+    np.maximum.at(deepest_depth, label, depth)
+    deep = depth >= deepest_depth[label] * (1 - 1e-9)
+    d_label = label[deep]
+    d_r, d_c = r[deep] - r0[d_label], c[deep] - c0[d_label]
+    cost = (d_r - mean_r[d_label - 1]) ** 2 * dx**2 + (d_c - mean_c[d_label - 1]) ** 2 * dy**2
+    order = np.lexsort((cost, d_label))  # stable: among equal costs the first in raster order
+    first = order[np.r_[True, d_label[order][1:] != d_label[order][:-1]]]
+    key_r, key_c = d_r[first], d_c[first]
+    key_depth = depth[deep][first]
+    # width: the median of the ridge widths per region
+    finite = np.isfinite(local_width)
+    w_label, w_value = label[finite], local_width[finite]
+    order = np.lexsort((w_value, w_label))
+    w_label, w_value = w_label[order], w_value[order]
+    counts = np.bincount(w_label, minlength=count + 1)[1:]
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    low = np.clip(starts + (counts - 1) // 2, 0, max(w_value.size - 1, 0))
+    high = np.clip(starts + counts // 2, 0, max(w_value.size - 1, 0))
+    median = 0.5 * (w_value[low] + w_value[high]) if w_value.size else np.zeros(count)
+    width = np.where(counts > 0, median, 2 * key_depth - pixel)
+    return tuple(
+        GrooveRegion(
+            id=i + 1,
+            area_m2=float(area[i] * dx * dy),
+            bbox_m=(sl[0].start * dx, sl[1].start * dy, sl[0].stop * dx, sl[1].stop * dy),
+            centroid_m=(float((mean_r[i] + sl[0].start + 0.5) * dx), float((mean_c[i] + sl[1].start + 0.5) * dy)),
+            point_m=(float((key_r[i] + sl[0].start + 0.5) * dx), float((key_c[i] + sl[1].start + 0.5) * dy)),
+            width_m=max(float(width[i]), pixel),
         )
-    return tuple(regions)
+        for i, sl in enumerate(boxes)
+    )
 
 
 @dataclass(frozen=True)

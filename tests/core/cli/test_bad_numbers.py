@@ -47,11 +47,12 @@ BASES = {
     "pitch optimise": ["--counts", "S=3,M=4,L=3"],  # few enough to search exhaustively: no cluster starts
     "sweep": ["summer-4rib", "--element-mm", "4", "--load-n", "4000", "--speed-kmh", "80", "--vary", "road.seed=1",
               "--json"],  # one point: it runs in this process
+    "response": ["summer-4rib", "--element-mm", "4", "--load-n", "4000", "--speed-kmh", "80", "--json"],
 }
 #: ``report`` shares its design options with ``design`` and ``roll`` (and writes a 3 MB page when it runs).
 SHARED = {"report": "roll"}
-#: ``sweep`` adds its own options to those of ``roll``: only its own are tried.
-EXTENDS = {"sweep": "roll"}
+#: ``sweep`` and ``response`` add their own options to those of ``roll``: only their own are tried.
+EXTENDS = {"sweep": "roll", "response": "roll"}
 
 
 def _commands(parser, prefix=""):

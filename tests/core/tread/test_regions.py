@@ -240,3 +240,124 @@ def test_groove_width_is_the_same_across_the_band_seam(shift):
     regions = label_grooves(rolled, (1e-4, 1e-4)).regions
     assert len(regions) == 1
     assert regions[0].width_m == pytest.approx(4e-3, rel=0.03)
+
+
+# --------------------------------------------------------------------------- the fast region pass and its oracle
+def _oracle_ridge_widths(groove, pixel_size, periodic=True):
+    """The width measurement as it was: two distance transforms, the first to size the periodic pad."""
+    from scipy import ndimage
+
+    from core.tread.regions import _ridge
+
+    dx, dy = pixel_size
+    rows = groove.shape[0]
+    pad = 0
+    if periodic:
+        unwrapped = ndimage.distance_transform_edt(groove, sampling=(dx, dy))
+        pad = min(rows, int(np.ceil((2 * unwrapped.max() + 2 * dx) / dx)) + 1)
+    wrapped = np.concatenate([groove[rows - pad:], groove, groove[:pad]])
+    distance, (near_r, near_c) = ndimage.distance_transform_edt(wrapped, sampling=(dx, dy), return_indices=True)
+    ridge = _ridge(distance)
+    r, c = np.nonzero(ridge)
+    qr, qc = near_r[r, c], near_c[r, c]
+    vr, vc = (r - qr) * dx, (c - qc) * dy
+    norm = np.hypot(vr, vc)
+    nr = np.clip(r + np.rint(vr / norm).astype(np.int64), 0, wrapped.shape[0] - 1)
+    nc = np.clip(c + np.rint(vc / norm).astype(np.int64), 0, wrapped.shape[1] - 1)
+    span_r, span_c = (near_r[nr, nc] - qr) * dx, (near_c[nr, nc] - qc) * dy
+    span = np.hypot(span_r, span_c)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        width = span - np.hypot(span_r / span * dx, span_c / span * dy)
+    fallback = ~(width > 0)
+    width[fallback] = 2 * distance[r, c][fallback] - np.sqrt(dx * dy)
+    widths = np.full(wrapped.shape, np.nan)
+    widths[r, c] = width
+    return distance[pad:pad + rows], widths[pad:pad + rows]
+
+
+def oracle_describe(labels, groove, pixel_size, periodic=True):
+    """The region pass as it was: one loop over the regions, each on its bounding box."""
+    from scipy import ndimage
+
+    dx, dy = pixel_size
+    distance, ridge_width = _oracle_ridge_widths(groove, pixel_size, periodic)
+    pixel = np.sqrt(dx * dy)
+    out = []
+    for index, sl in enumerate(ndimage.find_objects(labels), start=1):
+        inside = labels[sl] == index
+        r, c = np.nonzero(inside)
+        local = distance[sl][inside]
+        deep = np.flatnonzero(local >= local.max() * (1 - 1e-9))
+        deepest = int(deep[np.argmin((r[deep] - r.mean()) ** 2 * dx**2 + (c[deep] - c.mean()) ** 2 * dy**2)])
+        on_ridge = ridge_width[sl][inside]
+        on_ridge = on_ridge[np.isfinite(on_ridge)]
+        width = float(np.median(on_ridge)) if on_ridge.size else 2 * float(local[deepest]) - pixel
+        r0, c0 = sl[0].start, sl[1].start
+        out.append(dict(area=r.size * dx * dy, bbox=(r0 * dx, c0 * dy, sl[0].stop * dx, sl[1].stop * dy),
+                        centroid=((r.mean() + r0 + 0.5) * dx, (c.mean() + c0 + 0.5) * dy),
+                        point=((r[deepest] + r0 + 0.5) * dx, (c[deepest] + c0 + 0.5) * dy),
+                        width=max(width, pixel)))
+    return out
+
+
+def assert_matches_oracle(found, contact, pixel_size, periodic):
+    expected = oracle_describe(found.labels, ~contact, pixel_size, periodic)
+    assert len(found.regions) == len(expected)
+    for region, old in zip(found.regions, expected):
+        assert region.area_m2 == pytest.approx(old["area"], rel=1e-12)
+        assert region.bbox_m == pytest.approx(old["bbox"], rel=1e-12)
+        assert region.centroid_m == pytest.approx(old["centroid"], rel=1e-9)
+        assert region.point_m == pytest.approx(old["point"], rel=1e-12)
+        assert region.width_m == pytest.approx(old["width"], rel=1e-9)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10_000), fill=st.floats(0.3, 0.9), periodic=st.booleans(),
+       pixel=st.sampled_from([(1e-3, 1e-3), (0.5e-3, 0.25e-3)]))
+def test_one_pass_matches_the_per_region_oracle(seed, fill, periodic, pixel):
+    rng = np.random.default_rng(seed)
+    contact = rng.random((30, 41)) < fill
+    contact[:, rng.integers(0, 36):][:, :5] = False  # and one groove across the band
+    assert_matches_oracle(label_grooves(contact, pixel, periodic=periodic), contact, pixel, periodic)
+
+
+@pytest.mark.parametrize("name", ["summer-4rib", "directional-v", "offroad-lug", "variable-pitch"])
+def test_library_patterns_match_the_oracle(name):
+    from core.tread.library import analyse_pattern
+
+    result = analyse_pattern(name, element_size=2e-3)
+    found = label_grooves(result.contact, result.pixel_size)
+    assert_matches_oracle(found, result.contact, result.pixel_size, True)
+
+
+def test_reduced_width_measurement_stays_within_its_pixel():
+    # above the width-pixel limit the widths are measured on a copy reduced by k: within k pixels
+    from core.tread.library import analyse_pattern
+    from core.tread.regions import width_reduction
+
+    result = analyse_pattern("directional-v", element_size=2e-3)
+    full = label_grooves(result.contact, result.pixel_size)
+    limit = result.contact.size // 4
+    k = width_reduction(result.contact.shape, limit)
+    reduced = label_grooves(result.contact, result.pixel_size, width_pixels=limit)
+    assert k == 2
+    assert [r.area_m2 for r in reduced.regions] == [r.area_m2 for r in full.regions]  # exact: full resolution
+    assert [r.centroid_m for r in reduced.regions] == [r.centroid_m for r in full.regions]
+    big = [i for i, r in enumerate(full.regions) if r.area_m2 > 20e-6]
+    assert big
+    for i in big:
+        assert abs(reduced.regions[i].width_m - full.regions[i].width_m) <= k * result.pixel_size[1] * 1.5
+
+
+def test_distance_bound_holds():
+    from scipy import ndimage
+
+    from core.tread.regions import _distance_bound
+
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        groove = ndimage.binary_dilation(rng.random((60, 70)) < 0.02, iterations=int(rng.integers(1, 8)))
+        if groove.all() or not groove.any():
+            continue
+        exact = ndimage.distance_transform_edt(groove, sampling=(0.5e-3, 0.25e-3)).max()
+        assert _distance_bound(groove, (0.5e-3, 0.25e-3)) >= exact - 1e-12

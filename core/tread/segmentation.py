@@ -1,0 +1,435 @@
+"""Contact segmentation of tread images: global Otsu, flattened adaptive, ridge-supported, and the choice among them.
+
+Bright is contact (after ``invert`` for ink prints). Four methods:
+
+* ``otsu``: one global threshold (:func:`core.tread.image.otsu_threshold`), right for
+  clean CAD exports and even scans.
+* ``local``: the illumination is flattened first, then an adaptive (Sauvola)
+  threshold follows the remaining local contrast (blotchy ink, soft shadows).
+* ``ridge``: for photographs, where grooves are dark lines: a ridge filter
+  (:func:`skimage.filters.sato`) on the flattened image finds the groove lines, and
+  the dark regions of the flattened image that lie on them are the grooves; dark
+  spots off every line (dirt, shadows, stray ink) stay contact.
+* ``auto``: all three, keeping the one of highest :func:`segmentation_quality`
+  (the simpler one when two are within :data:`QUALITY_TIE`).
+
+**Flattening.** The illumination is the smooth surface under the contact: a
+polynomial of degree :data:`ILLUMINATION_DEGREE` in the image coordinates, fitted
+by least squares to the bright class and refitted to the pixels above it
+(:func:`illumination`). A polynomial, unlike a large Gaussian or a morphological
+closing, does not sink into voids wider than its window (off-road lugs). The
+flattened grey is grey / illumination.
+
+**Quality** (:func:`segmentation_quality`) is the squared correlation between the
+contact share of each pixel of a reduced copy and the flattened grey smoothed by a
+Gaussian of :data:`QUALITY_SIGMA` pixels: the share of the image's large-scale
+contrast that the segmentation explains. 1 for a clean two-tone image; near 0 for
+pure noise (a threshold of noise does not follow its smoothed values) and for a
+uniform image. Below :data:`QUALITY_FLOOR` nothing tread-like was found, and the
+image is refused.
+
+The filters work on a copy reduced to at most :data:`ANALYSIS_PIXELS` pixels (block
+means); the thresholds they give are smooth and are brought back to the full
+image by bilinear interpolation, so the contact keeps the image's own resolution.
+
+References
+----------
+.. [1] N. Otsu, "A threshold selection method from gray-level histograms", IEEE Trans.
+   Systems, Man and Cybernetics 9 (1979) 62-66.
+.. [2] J. Sauvola, M. Pietikäinen, "Adaptive document image binarization", Pattern
+   Recognition 33 (2000) 225-236.
+.. [3] Y. Sato et al., "Three-dimensional multi-scale line filter for segmentation and
+   visualization of curvilinear structures in medical images", Medical Image Analysis 2
+   (1998) 143-168.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import TreadexError
+from .image import otsu_threshold, remove_small_components
+
+#: Segmentation methods (``auto`` chooses among the other three).
+METHODS = ("auto", "otsu", "local", "ridge")
+#: Quality below which an image holds no groove structure and is refused [-].
+QUALITY_FLOOR = 0.25
+#: ``auto`` keeps the simpler method (otsu, then local, then ridge) within this quality of the best [-].
+QUALITY_TIE = 0.01
+#: Gaussian smoothing of the flattened grey in the quality score [pixels of the reduced copy].
+QUALITY_SIGMA = 3.0
+#: Largest copy the background, ridge filter and quality work on [pixels].
+ANALYSIS_PIXELS = 2**20
+#: Degree of the illumination polynomial in the image coordinates.
+ILLUMINATION_DEGREE = 3
+#: Sauvola's window, as a share of the image's smaller side (it must hold both tread and groove) [-].
+SAUVOLA_WINDOW = 0.25
+#: Sauvola's k [-].
+SAUVOLA_K = 0.2
+#: Widest groove line the ridge filter looks for [m].
+RIDGE_WIDTH = 12e-3
+#: Largest copy the ridge filter works on [pixels]: the groove lines need no finer detail.
+RIDGE_PIXELS = 2**17
+
+
+@dataclass(frozen=True)
+class Segmentation:
+    """The contact found in an image, and how.
+
+    Attributes
+    ----------
+    contact : numpy.ndarray of bool
+        True on contact, the image's shape.
+    groove_labels : tuple or None
+        (labels, count): the 8-connected regions of the grooves, as the cleanup found them
+        (None without a cleanup); :func:`core.tread.regions.label_grooves` takes them.
+    method : str
+        The method used (``auto`` resolved to the one it chose).
+    threshold : float
+        Grey threshold [-]: of the grey (``otsu``), or of the flattened grey (``local``:
+        the median of its Sauvola thresholds; ``ridge``: the level that makes a dark region).
+    quality : float
+        :func:`segmentation_quality` of ``contact`` [-].
+    scores : dict
+        Quality of every method tried (``auto``: all three) [-].
+    """
+
+    contact: np.ndarray
+    method: str
+    threshold: float
+    quality: float
+    scores: dict = field(default_factory=dict)
+    groove_labels: tuple = field(default=None, repr=False, compare=False)
+
+
+def reduction(shape, max_pixels=ANALYSIS_PIXELS):
+    """Whole factor by which an image is reduced to at most ``max_pixels`` pixels (1: not reduced).
+
+    Examples
+    --------
+    >>> reduction((1024, 1024)), reduction((4096, 4096))
+    (1, 4)
+    """
+    from .regions import width_reduction
+
+    return width_reduction(shape, max_pixels)
+
+
+def block_mean(values, k):
+    """Means of ``k`` × ``k`` blocks (edge blocks padded with their last row and column), float32.
+
+    Examples
+    --------
+    >>> block_mean(np.arange(16.0).reshape(4, 4), 2).tolist()
+    [[2.5, 4.5], [10.5, 12.5]]
+    """
+    values = np.asarray(values)
+    if k == 1:
+        return values.astype(np.float32, copy=False)
+    if values.dtype != bool:
+        values = values.astype(np.float32, copy=False)
+    rows, cols = values.shape
+    if rows % k or cols % k:
+        values = np.pad(values, ((0, -rows % k), (0, -cols % k)), mode="edge")
+    # a mask is counted in whole numbers (no float copy of the image), grey levels in float32
+    total = np.zeros((values.shape[0] // k, values.shape[1] // k), dtype=np.uint16 if values.dtype == bool else np.float32)
+    for i in range(k):  # k² strided views: no copy of the image
+        for j in range(k):
+            total += values[i::k, j::k]
+    return total.astype(np.float32) / np.float32(k * k)
+
+
+def _interpolation(size, k):
+    """Sparse (size × ceil(size/k)) matrix: bilinear interpolation of block centres at pixel centres."""
+    from scipy.sparse import csr_matrix
+
+    blocks = -(-size // k)
+    position = np.clip((np.arange(size) + 0.5) / k - 0.5, 0, blocks - 1)
+    low = np.floor(position).astype(np.int64)
+    high = np.minimum(low + 1, blocks - 1)
+    weight = (position - low).astype(np.float32)
+    rows = np.repeat(np.arange(size), 2)
+    cols = np.stack([low, high], axis=1).ravel()
+    data = np.stack([1 - weight, weight], axis=1).ravel()
+    return csr_matrix((data, (rows, cols)), shape=(size, blocks))
+
+
+def upsample(small, shape, k):
+    """A field of block values brought back to the full image (``shape``) by bilinear interpolation, float32."""
+    if k == 1:
+        return np.asarray(small, dtype=np.float32)
+    across = _interpolation(shape[1], k)
+    along = _interpolation(shape[0], k)
+    return np.asarray(along @ np.asarray((across @ np.asarray(small, dtype=np.float32).T).T), dtype=np.float32)
+
+
+def _powers(size, degree):
+    """(size × degree + 1) powers 0..degree of the normalised coordinate 0..1 of ``size`` pixels."""
+    t = np.arange(size) / max(size - 1, 1)
+    return t[:, None] ** np.arange(degree + 1)[None, :]
+
+
+def illumination(grey, degree=ILLUMINATION_DEGREE, iterations=4):
+    """The illumination under the contact of a (reduced) grey image: a smooth polynomial surface.
+
+    Fitted by least squares to all pixels, then refitted ``iterations`` times to the
+    pixels above the last fit (the bright class: the contact), so the dark grooves do
+    not pull it down.
+
+    Parameters
+    ----------
+    grey : numpy.ndarray
+        Grey levels in [0, 1], bright = contact.
+    degree : int
+        Total degree of the polynomial in the row and column coordinates.
+    iterations : int
+        Refits on the bright class.
+
+    Returns
+    -------
+    numpy.ndarray
+        The illumination, ``grey``'s shape, float32, at least 1e-3.
+
+    Examples
+    --------
+    >>> ramp = np.linspace(0.4, 1.0, 50)[None, :].repeat(20, axis=0)
+    >>> float(np.abs(illumination(ramp) - ramp).max()) < 1e-3
+    True
+    """
+    grey = np.asarray(grey, dtype=np.float64)
+    rows, cols = grey.shape
+    stride = max(1, int(np.sqrt(grey.size / 2**14)))  # the fit needs a few thousand points
+    points = len(range(0, rows, stride)) * len(range(0, cols, stride))
+    while degree > 0 and 4 * (degree + 1) * (degree + 2) // 2 > points:  # a tiny image: a lower degree
+        degree -= 1
+    along, across = _powers(rows, degree)[::stride], _powers(cols, degree)[::stride]
+    terms = [(i, j) for i in range(degree + 1) for j in range(degree + 1 - i)]
+    design = np.stack([np.outer(along[:, i], across[:, j]).ravel() for i, j in terms], axis=1)
+    values = grey[::stride, ::stride].ravel()
+    keep = np.ones(values.size, dtype=bool)
+    for iteration in range(iterations + 1):
+        if iteration and keep.sum() < design.shape[1]:
+            break
+        chosen = design[keep]  # the normal equations: a 10 x 10 least-squares solve (rank-safe on tiny images)
+        coefficients = np.linalg.lstsq(chosen.T @ chosen, chosen.T @ values[keep], rcond=None)[0]
+        keep = values >= design @ coefficients
+    matrix = np.zeros((degree + 1, degree + 1))
+    for (i, j), value in zip(terms, coefficients):
+        matrix[i, j] = value
+    surface = _powers(rows, degree) @ matrix @ _powers(cols, degree).T  # separable: no per-pixel design matrix
+    return np.maximum(surface, 1e-3).astype(np.float32)
+
+
+def segmentation_quality(contact_share, flat, sigma=QUALITY_SIGMA):
+    """How well a segmentation explains an image's contrast: the squared correlation of contact and smoothed grey.
+
+    Parameters
+    ----------
+    contact_share : numpy.ndarray
+        Contact share of each pixel of the reduced copy, in [0, 1].
+    flat : numpy.ndarray
+        The flattened grey of the same copy.
+    sigma : float
+        Gaussian smoothing of ``flat`` [pixels].
+
+    Returns
+    -------
+    float
+        In [0, 1]; 0 when either is uniform.
+
+    Examples
+    --------
+    >>> bars = np.tile(np.repeat([1.0, 0.0], 8), (32, 4))
+    >>> round(segmentation_quality(bars, bars), 2)  # the smoothing blurs the 8-pixel bars' edges
+    0.78
+    >>> noise = np.random.default_rng(0).random((64, 64))
+    >>> segmentation_quality(noise > 0.5, noise) < 0.1
+    True
+    """
+    from scipy import ndimage
+
+    smooth = ndimage.gaussian_filter(np.asarray(flat, dtype=np.float64), sigma, mode="nearest")
+    share = np.asarray(contact_share, dtype=np.float64)
+    a, b = smooth - smooth.mean(), share - share.mean()
+    norm = np.sqrt((a * a).sum() * (b * b).sum())
+    if not norm > 1e-12 * a.size:
+        return 0.0
+    return float(min(1.0, ((a * b).sum() / norm) ** 2))
+
+
+def _cleaned(mask, cleanup_px, dotted=None):
+    """Specks and holes removed by area; with ``dotted`` (the pixel size of an ink print), dotted sipes closed first.
+
+    Returns the contact and the 8-connected labels of its grooves with their count (from
+    the hole cleanup, so that the groove regions need not label them again), or None
+    without a cleanup.
+    """
+    from scipy import ndimage
+
+    if dotted is not None:
+        from .print_cleanup import close_dotted_lines
+
+        mask = close_dotted_lines(mask, dotted)
+    if cleanup_px <= 0:
+        return mask, None
+    mask = remove_small_components(mask, cleanup_px, connectivity=1)  # contact specks
+    labels, count = ndimage.label(~mask, structure=np.ones((3, 3), dtype=bool))  # groove holes
+    small = np.bincount(labels.ravel(), minlength=count + 1) <= cleanup_px
+    small[0] = False
+    if small.any():
+        mask = mask | small[labels]
+        renumber = np.cumsum(~small) - 1  # the holes' ids go, the others close up; 0 stays 0
+        renumber[small] = 0
+        labels, count = renumber.astype(np.int32)[labels], int(count - small.sum())
+    return mask, (labels.astype(np.int32, copy=False), int(count))
+
+
+def _sauvola(flat_small, threshold):
+    """Sauvola's threshold surface of the flattened copy (or the given level everywhere)."""
+    from skimage.filters import threshold_sauvola
+
+    if threshold is not None:
+        return np.full(flat_small.shape, threshold, dtype=np.float32)
+    window = max(3, int(SAUVOLA_WINDOW * min(flat_small.shape)) // 2 * 2 + 1)
+    return threshold_sauvola(flat_small, window_size=window, k=SAUVOLA_K).astype(np.float32)
+
+
+def _ridge_support(flat_small, pixel, k):
+    """Pixels of the reduced copy on a dark groove line (Sato's filter above its Otsu threshold).
+
+    The filter runs on a further reduced copy of at most :data:`RIDGE_PIXELS` pixels, at
+    scales up to a quarter of :data:`RIDGE_WIDTH`.
+    """
+    from skimage.filters import sato
+
+    k_ridge = reduction(flat_small.shape, RIDGE_PIXELS)
+    coarse = block_mean(flat_small, k_ridge)
+    widest = RIDGE_WIDTH / (pixel * k * k_ridge)
+    sigmas = np.unique(np.round(np.geomspace(1.0, max(1.0, widest / 4), 3), 2))
+    response = sato(coarse, sigmas=sigmas, black_ridges=True, mode="reflect")
+    if not response.max() > 0:
+        return np.zeros(flat_small.shape, dtype=bool)
+    support = response > otsu_threshold(response / response.max()) * response.max()
+    if k_ridge == 1:
+        return support
+    rows, cols = flat_small.shape
+    return np.repeat(np.repeat(support, k_ridge, axis=0), k_ridge, axis=1)[:rows, :cols]
+
+
+def _ridge_grooves(dark, support, k):
+    """The 8-connected dark regions of ``dark`` that touch the ridge support (given on the reduced copy)."""
+    from scipy import ndimage
+
+    labels, count = ndimage.label(dark, structure=np.ones((3, 3), dtype=bool))
+    if count == 0:
+        return dark
+    rows, cols = dark.shape
+    on_line = np.repeat(np.repeat(support, k, axis=0), k, axis=1)[:rows, :cols] if k > 1 else support
+    touched = np.bincount(labels[on_line & dark], minlength=count + 1) > 0
+    touched[0] = False
+    return touched[labels]
+
+
+def _segment_one(method, grey, opaque, small, flat_small, light_small, k, threshold, pixel_size, cleanup_px,
+                 dotted):
+    """(contact, groove labels or None, threshold) of one method on the full image."""
+    dots = pixel_size if dotted else None
+    if method == "otsu":
+        level = otsu_threshold(grey[opaque] if not opaque.all() else grey) if threshold is None else threshold
+        return (*_cleaned((grey > level) & opaque, cleanup_px, dots), float(level))
+    if method == "local":
+        surface = _sauvola(flat_small, threshold)
+        level = float(np.median(surface))
+        contact = grey > upsample(surface * light_small, grey.shape, k)
+        return (*_cleaned(contact & opaque, cleanup_px, dots), level)
+    level = otsu_threshold(flat_small) if threshold is None else threshold
+    dark = grey <= upsample(np.full(small.shape, level, dtype=np.float32) * light_small, grey.shape, k)
+    pixel = float(np.sqrt(pixel_size[0] * pixel_size[1]))
+    grooves = _ridge_grooves(dark, _ridge_support(flat_small, pixel, k), k)
+    return (*_cleaned(~grooves & opaque, cleanup_px, dots), float(level))
+
+
+def segment(grey, method="otsu", threshold=None, opaque=None, cleanup_px=0, pixel_size=(1e-4, 1e-4), dotted=False,
+            source="image"):
+    """The contact of a tread image by one method, or the best of them (``auto``).
+
+    Parameters
+    ----------
+    grey : numpy.ndarray
+        Grey level in [0, 1], bright = contact (already inverted for ink prints).
+    method : str
+        One of :data:`METHODS`.
+    threshold : float, optional
+        A fixed level instead of the method's own: of the grey (``otsu``) or of the
+        flattened grey (``local``, ``ridge``, each candidate of ``auto``) [-].
+    opaque : numpy.ndarray of bool, optional
+        False on transparent pixels (groove); default all opaque.
+    cleanup_px : int
+        Contact specks and groove holes of at most this many pixels are removed [pixels].
+    pixel_size : tuple of float
+        (dx, dy) of a pixel [m] (the ridge filter's scales, the dotted sipes).
+    dotted : bool
+        An ink print: close dotted sipes along their direction before the cleanup
+        (:func:`core.tread.print_cleanup.close_dotted_lines`).
+    source : str
+        What the image is, for messages.
+
+    Returns
+    -------
+    Segmentation
+
+    Raises
+    ------
+    TreadexError
+        An unknown method; an image with no groove structure (quality below
+        :data:`QUALITY_FLOOR`, or uniform but not white).
+    """
+    if method not in METHODS:
+        raise TreadexError(f"method: {method!r} is not one of {', '.join(METHODS)}")
+    grey = np.asarray(grey, dtype=np.float32)
+    opaque = np.ones(grey.shape, dtype=bool) if opaque is None else np.asarray(opaque, dtype=bool)
+    seen = grey[opaque] if not opaque.all() else grey
+    if seen.size == 0:
+        raise TreadexError(f"image: {source} has no contacting area at all (every pixel is transparent)")
+    low, high = float(seen.min()), float(seen.max())
+    if high - low < 1e-6:  # uniform: a slick when white, else nothing at all
+        if low >= 1 - 1e-6:
+            contact = opaque.copy()
+            return Segmentation(contact, "otsu" if method == "auto" else method, 0.5, 1.0, {})
+        raise TreadexError(f"image: {source} has no contacting area at all and no groove structure found: it is "
+                           f"uniform (grey {low:.3g}, quality 0)")
+    k = reduction(grey.shape)
+    small = block_mean(grey, k)
+    light_small = illumination(small)
+    flat_small = np.clip(small / light_small, 0, 1)
+    candidates = ("otsu", "local", "ridge") if method == "auto" else (method,)
+    found = {}
+    for name in candidates:
+        contact, labels, level = _segment_one(name, grey, opaque, small, flat_small, light_small, k, threshold,
+                                              pixel_size, cleanup_px, dotted)
+        found[name] = (contact, labels, level, segmentation_quality(block_mean(contact, k), flat_small))
+    best = max(entry[3] for entry in found.values())
+    chosen = next(name for name in candidates if found[name][3] >= best - QUALITY_TIE)
+    contact, labels, level, quality = found[chosen]
+    scores = {name: round(entry[3], 6) for name, entry in found.items()}
+    if quality < QUALITY_FLOOR:
+        tried = (f"with {chosen}," if len(found) == 1
+                 else "at best: " + ", ".join(f"{n} {s:.2f}" for n, s in scores.items()) + ";")
+        raise TreadexError(f"image: no groove structure found in {source} (quality {quality:.2f} {tried} below "
+                           f"{QUALITY_FLOOR:g}): is it a tread image?")
+    return Segmentation(contact=contact, method=chosen, threshold=float(level), quality=float(quality), scores=scores,
+                        groove_labels=labels)
+
+
+def segmentation_outline(contact):
+    """Pixels on the boundary between contact and groove (for drawing the segmentation over the image).
+
+    Examples
+    --------
+    >>> contact = np.ones((5, 5), dtype=bool); contact[:, 2] = False
+    >>> segmentation_outline(contact).astype(int)[0].tolist()
+    [0, 1, 1, 1, 0]
+    """
+    from skimage.segmentation import find_boundaries
+
+    return find_boundaries(np.asarray(contact, dtype=bool), mode="thick")
