@@ -26,13 +26,13 @@ from dashboard.sidebar import (AnnotationPanel, FootprintPanel, OperatingPanel, 
                                collapsed_card)
 from dashboard.state import AppState
 from dashboard.views import (DynamicsView, FootprintView, HistoryView, MechanicsView, PitchView, ReportView,
-                             SolvingBar, SpectraView, SweepView, TreadView, status_html)
+                             ResponseView, SolvingBar, SpectraView, SweepView, TreadView, status_html)
 
 TITLE = "treadex — tread-pattern excitation"
 #: The tabs in order and the view class of each (a view is built when its tab is first shown).
-TABS = {"Tread": TreadView, "Footprint": FootprintView, "Time histories": HistoryView, "Spectra": SpectraView,
-        "Pitch sequence": PitchView, "Sweep": SweepView, "Tread dynamics": DynamicsView,
-        "Tread mechanics": MechanicsView, "Report": ReportView}
+TABS = {"Tread": TreadView, "Footprint": FootprintView, "Histories": HistoryView, "Spectra": SpectraView,
+        "Pitches": PitchView, "Sweep": SweepView, "Tread dynamics": DynamicsView,
+        "Tread mechanics": MechanicsView, "Tire response": ResponseView, "Report": ReportView}
 #: Key in ``pn.state.cache`` (Panel's process-wide store) of the lock that builds one session at a time.
 BUILD_LOCK = "treadex.app.build-lock"
 #: How long a built session's page is given to be sent before the next session is built [s].
@@ -137,7 +137,7 @@ class Session:
         """
         from panel.links import Callback
 
-        for name in ("Footprint", "Tread mechanics", "Pitch sequence", "Sweep"):  # their work stops with the session
+        for name in ("Footprint", "Tread mechanics", "Pitches", "Sweep", "Tire response"):  # their work stops too
             view = self.views.get(name)
             if view is not None:
                 view.cancel()

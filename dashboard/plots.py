@@ -134,23 +134,41 @@ def _stride(shape):
 MASK_CLIPPING = {"min": "transparent", "NaN": "transparent"}
 
 
-def tread_image(result, units, selected=None, interactive=True):
-    """Pixel-level T of a tread image with the groove outlines, region ids and the picked region.
+def segmentation_title(result):
+    """How the image became contact: the method, its threshold and quality, the rotation and the crop."""
+    parts = [result.method]
+    if result.quality == result.quality:  # not NaN (a depth map, a saved pattern)
+        parts.append(f"quality {result.quality:.2f}")
+    if result.rotation_deg:
+        parts.append(f"turned {result.rotation_deg:+.1f}°")
+    if result.crop_box is not None:
+        parts.append("cropped")
+    return ", ".join(parts)
 
-    The overlay always has the same four layers, T, outlines, the picked region and the
-    ids, whatever the tread and the pick (a layer with nothing to show is blank): a
-    ``hv.DynamicMap`` that later gains a layer draws it above the others and adds it to
-    the T layer's hover tool, so a pick would hide the ids and the hover would read
-    the pick layer. ``interactive`` False (the static report) leaves "tap a groove" out
-    of the title.
+
+def tread_image(result, units, selected=None, interactive=True, backdrop="image"):
+    """The tread image with the segmentation's outline, the groove outlines, region ids and the picked region.
+
+    ``backdrop`` "image" draws the analysed image's grey levels (``result.grey``) under the
+    contact/groove boundary the segmentation found; "T" draws the pixel-level T instead.
+    The overlay always has the same five layers, backdrop, segmentation outline, groove
+    outlines, the picked region and the ids, whatever the tread and the pick (a layer
+    with nothing to show is blank): a ``hv.DynamicMap`` that later gains a layer draws it
+    above the others and adds it to the backdrop's hover tool, so a pick would hide the
+    ids and the hover would read the pick layer. ``interactive`` False (the static
+    report) leaves "tap a groove" out of the title.
     """
+    from core.tread.segmentation import segmentation_outline
+
     step = _stride(result.pixel_t.shape)
     px_x, px_y = result.pixel_size
-    t = result.pixel_t[::step, ::step]
+    image_shown = backdrop == "image" and result.grey is not None
+    base = (result.grey[::step, ::step] / 255.0) if image_shown else result.pixel_t[::step, ::step]
     width = TREAD_IMAGE_WIDTH
     # a mask layer is 1 where it draws and 0 (below its colour range: transparent) elsewhere; an all-NaN
     # layer would make HoloViews' range computation warn
-    blank = np.zeros(t.shape)
+    blank = np.zeros(base.shape)
+    boundary = segmentation_outline(result.contact[::step, ::step]).astype(float) if image_shown else blank
     outline, pick, points = blank, blank, []
     if result.regions is not None and len(result.regions):
         labels = result.regions.labels[::step, ::step]
@@ -161,9 +179,13 @@ def tread_image(result, units, selected=None, interactive=True):
         if selected is not None and 1 <= selected <= len(result.regions):
             pick = (labels == selected).astype(float)
         points = [(_len(units, r.point_m[1]), _len(units, r.point_m[0]), str(r.id)) for r in result.regions.regions]
+    title = (f"Tread image and its segmentation ({segmentation_title(result)})" if image_shown
+             else f"Tread image: T per pixel ({segmentation_title(result)})")
     layers = [
-        band_image(t, px_x * step, px_y * step, units, "Tread image: T per pixel, outlines, region ids", "T [-]",
+        band_image(base, px_x * step, px_y * step, units, title, "grey [-]" if image_shown else "T [-]",
                    cmap="gray", width=width).opts(tools=["hover", "tap"]),
+        band_image(boundary, px_x * step, px_y * step, units, "", "segmentation", cmap=["#00c7be"], clim=(0.5, 1),
+                   width=width).opts(colorbar=False, alpha=0.9, tools=[], clipping_colors=MASK_CLIPPING),
         band_image(outline, px_x * step, px_y * step, units, "", "outline", cmap=["#ff3b30"], clim=(0.5, 1),
                    width=width).opts(colorbar=False, alpha=0.9, tools=[], clipping_colors=MASK_CLIPPING),
         band_image(pick, px_x * step, px_y * step, units, "", "picked", cmap=["#ff9500"], clim=(0.5, 1),
@@ -171,8 +193,7 @@ def tread_image(result, units, selected=None, interactive=True):
         hv.Labels(points, kdims=["across", "along"], vdims=["id"]).opts(  # last: the ids above the pick
             text_color="#0a84ff", text_font_size="10pt"),
     ]
-    title = "Tread image: T per pixel, outlines, region ids" + (" (tap a groove)" if interactive else "")
-    return hv.Overlay(layers).opts(title=title)
+    return hv.Overlay(layers).opts(title=title + (" · tap a groove" if interactive else ""))
 
 
 def histories(run, units, names):

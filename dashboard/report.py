@@ -321,7 +321,41 @@ def build_report(simulation, title="treadex report", baseline=None):
     levels = spectra.third_octave_levels(leading, run.kinematics.time_step, unit=force)
     parts.append(pn.pane.HoloViews(plots.band_levels_plot(levels, "1/3-octave levels, leading zone").opts(
         responsive=False, width=900, height=380)))
+    parts += response_section(simulation)
     return pn.Column(*parts, width=960)
+
+
+def response_section(simulation):
+    """The report's "Tire response" section: the belt's figures, its parameters and the velocity's band levels.
+
+    The response is :func:`core.simulation.respond`'s, summed up by
+    :func:`core.response.summary.response_summary` (what ``treadex response --json`` prints).
+    """
+    from core.response.summary import response_summary
+    from core.simulation import respond
+
+    from .views.response import levels_plot
+
+    _, response = respond(simulation.design, warn=False)
+    summary = response_summary(simulation, response)
+    peak = summary["spindle_force_peak_hz"]
+    lowest = ", ".join(f"({m['n']}, {m['m']}) {m['f']:.1f} Hz" for m in summary["natural_frequencies_hz"][:4])
+    rows = [("belt model", summary["model"] + (", rotating" if summary["rotation"] else ""), ""),
+            ("modes summed", f"{summary['modes_used']} (natural frequency up to {summary['mode_cutoff_hz']:g} Hz)", ""),
+            ("lowest modes (n, m)", lowest or "—", ""),
+            ("overall radial velocity level", f"{summary['overall_velocity_level_db']:.1f}", "dB re 1e-9 m/s"),
+            ("spindle force peak", "—" if peak is None else f"{peak:.1f}", "Hz"),
+            ("radiated-power proxy", f"{summary['radiated_power_proxy_db']:.1f}", "dB re 1 pW")]
+    parameters = [(name, f"{value:.6g}" if isinstance(value, float) else str(value), "")
+                  for name, value in summary["parameters"].items()]  # SI, the unit in the name (radius_m …)
+    return [
+        pn.pane.HTML("<h2>Tire response</h2><p>The treadless tire's belt (Kropp's tensioned orthotropic plate on an "
+                     "elastic foundation, or the ring) driven by the rolled element forces, by modal superposition. "
+                     "The belt's default parameters are chosen, not published: compare treads on one belt, not the "
+                     "levels with measurements (docs/response.md).</p>" + _table(rows)),
+        pn.pane.HTML("<h3>Belt parameters</h3>" + _table(parameters)),
+        pn.pane.HoloViews(levels_plot(response).opts(responsive=False, width=900, height=360)),
+    ]
 
 
 def write_report(path, simulation, title="treadex report", baseline=None):

@@ -17,6 +17,9 @@ import param
 from core import design as cd
 from core import paper
 from core.mechanics.section import TreadSection
+from core.response.belt import MODELS as BELT_MODELS
+from core.tread.geometry import CROP_MODES
+from core.tread.segmentation import METHODS as SEGMENTATION_METHODS
 from core.road.halfspace import DEFAULT_POISSON
 from core.road.pressure import DEFAULT_PERCENTILE
 from core.tread.rib_factor import LAW_NAMES
@@ -171,7 +174,8 @@ class TreadSettings(UnitAware):
                    "circumference": "small_length"}
     _paths = {"element_size": "tread.element_size", "invert": "tread.invert", "depth_map": "tread.depth_map",
               "rib_factor_law": "tread.rib_factor_law", "pitch_sequence": "tread.pitch_sequence",
-              "it_threshold": "tread.it_threshold"}
+              "it_threshold": "tread.it_threshold", "method": "tread.method", "deskew": "tread.deskew",
+              "crop": "tread.crop"}
 
     source = param.Selector(default="library", objects=["library", "image", "saved"], precedence=1,
                             doc="The tread: a library pattern, an uploaded image or an uploaded saved pattern (.npz).")
@@ -184,7 +188,16 @@ class TreadSettings(UnitAware):
                           label="Image length", doc="Physical circumferential length of the image.")
     element_size = param.Number(default=1.0, bounds=(0.25, 10.0), softbounds=(0.5, 4.0), step=0.25, precedence=5,
                                 label="Element size", doc="Element size of the computation grid (the paper's discretisation).")
-    auto_threshold = param.Boolean(default=True, precedence=6, doc="Pick the grey threshold by Otsu's method.")
+    method = param.Selector(default="otsu", objects=list(SEGMENTATION_METHODS), precedence=5.5,
+                            label="Segmentation",
+                            doc="otsu: one global threshold (drawings); local: light flattened, then an adaptive "
+                                "threshold (prints, uneven light); ridge: grooves as dark lines (photographs); "
+                                "auto: the best quality of the three.")
+    deskew = param.Boolean(default=False, precedence=9.2, label="Deskew",
+                           doc="Turn the image so its circumferential grooves run along the rows.")
+    crop = param.Selector(default="none", objects=list(CROP_MODES), precedence=9.4, label="Crop",
+                          doc="auto: drop background margins outside the tread band.")
+    auto_threshold = param.Boolean(default=True, precedence=6, doc="Use the segmentation method's own threshold.")
     threshold = param.Number(default=0.5, bounds=(0.0, 1.0), step=0.01, precedence=7,
                              doc="Grey level in [0, 1] separating contact and groove (used when not automatic).")
     invert = param.Boolean(default=False, precedence=8, doc="Dark pixels are contact.")
@@ -233,7 +246,7 @@ class TreadSettings(UnitAware):
         if tread.pattern is not None:
             values["pattern"] = tread.pattern
         for name in ("width", "length", "element_size", "invert", "depth_map", "rib_factor_law", "pitch_sequence",
-                     "it_threshold", "band", "tire_size", "circumference"):
+                     "it_threshold", "band", "tire_size", "circumference", "method", "deskew", "crop"):
             value = getattr(resolved, name)
             if value is not None:
                 values[name] = value
@@ -246,7 +259,7 @@ class TreadSettings(UnitAware):
         """The settings a newly uploaded image takes from the form (SI): scale, mode, law and band as shown."""
         si = self.si()
         settings = {name: si[name] for name in ("width", "length", "element_size", "invert", "depth_map",
-                                                "rib_factor_law", "it_threshold", "band")}
+                                                "rib_factor_law", "it_threshold", "band", "method", "deskew", "crop")}
         settings["threshold"] = None if self.auto_threshold else si["threshold"]
         if self.band == "tire_size":
             settings["tire_size"] = self.tire_size.strip()
@@ -463,3 +476,90 @@ class DynamicsSettings(UnitAware):
 
     _paths = {name: f"calculator.{name}" for name in (
         "modulus", "density", "upper_frequency", "steps", "tread_height", "modes")}
+
+
+_BELT = cd.BeltDesign()
+
+
+class BeltSettings(UnitAware):
+    """The treadless tire's belt (Kropp's tensioned orthotropic plate on a foundation, or the ring) and its outputs.
+
+    Radius and width follow the tread band (circumference / 2π and the tread width)
+    unless their *from the tread* box is unticked. Stiffnesses, tensions and the
+    foundation are shown in SI in both unit systems.
+    """
+
+    _quantities = {"radius": "small_length", "width": "small_length", "point_lateral": "small_length",
+                   "radiation_length": "small_length"}
+
+    model = param.Selector(default=_BELT.model, objects=list(BELT_MODELS), precedence=1, label="Belt model",
+                           doc="plate: Kropp's orthotropic plate (lateral modes sin(m·π·y/b)); ring: laterally uniform.")
+    loss_factor = param.Number(default=_BELT.loss_factor, bounds=(0.0, 2.0), inclusive_bounds=(False, True),
+                               softbounds=(0.01, 0.5), step=0.01, precedence=2, label="Loss factor η",
+                               doc="Loss factor η of the belt (at the reference frequency).")
+    rotation = param.Boolean(default=_BELT.rotation, precedence=3, label="Rotating belt",
+                             doc="Shift the belt's waves by ±n·V/R as seen from the patch (kinematics only).")
+    auto_size = param.Boolean(default=True, precedence=10, label="Radius and width from the tread",
+                              doc="Belt radius = band circumference / 2π, width = tread width.")
+    radius = param.Number(default=300.0, bounds=(50.0, 5000.0), softbounds=(150.0, 600.0), step=1.0, precedence=11,
+                          label="Belt radius", doc="Belt radius R (when not from the tread).")
+    width = param.Number(default=160.0, bounds=(10.0, 2000.0), softbounds=(80.0, 400.0), step=1.0, precedence=12,
+                         label="Belt width", doc="Belt width b, simply supported edges (when not from the tread).")
+    mass_per_area = param.Number(default=_BELT.mass_per_area, bounds=(0.01, 1000.0), softbounds=(2.0, 40.0),
+                                 precedence=13, label="Mass per area [kg/m²]", doc="Mass per area m''.")
+    bending_x = param.Number(default=_BELT.bending_x, bounds=(0.0, 1e6), softbounds=(0.0, 50.0), precedence=14,
+                             label="Bending stiffness B_x [N·m]", doc="Circumferential bending stiffness B_x.")
+    bending_y = param.Number(default=_BELT.bending_y, bounds=(0.0, 1e6), softbounds=(0.0, 50.0), precedence=15,
+                             label="Bending stiffness B_y [N·m]", doc="Lateral bending stiffness B_y.")
+    bending_xy = param.Number(default=_BELT.bending_xy, bounds=(0.0, 1e6), softbounds=(0.0, 50.0), precedence=16,
+                              label="Bending stiffness B_xy [N·m]", doc="Twisting bending stiffness B_xy.")
+    tension_x = param.Number(default=_BELT.tension_x, bounds=(0.0, 1e8), softbounds=(0.0, 1e5), precedence=17,
+                             label="Tension T_x [N/m]", doc="Circumferential tension T_x from the inflation pressure.")
+    tension_y = param.Number(default=_BELT.tension_y, bounds=(0.0, 1e8), softbounds=(0.0, 1e5), precedence=18,
+                             label="Tension T_y [N/m]", doc="Lateral tension T_y from the inflation pressure.")
+    foundation = param.Number(default=_BELT.foundation, bounds=(0.0, 1e12), softbounds=(0.0, 1e7), precedence=19,
+                              label="Foundation s [N/m³]", doc="Foundation stiffness per area s (sidewalls and air).")
+    loss_exponent = param.Number(default=_BELT.loss_exponent, bounds=(-1.0, 1.0), step=0.05, precedence=20,
+                                 label="Loss exponent", doc="η(f) = η·(f / f_ref)^exponent; 0: a constant η.")
+    loss_reference_frequency = param.Number(default=_BELT.loss_reference_frequency, bounds=(1e-3, 1e5),
+                                            softbounds=(10.0, 2000.0), precedence=21,
+                                            label="Loss reference frequency [Hz]", doc="f_ref of the loss law.")
+    upper_frequency = param.Number(default=_BELT.upper_frequency, bounds=(20.0, 20e3), softbounds=(200.0, 5000.0),
+                                   precedence=22, label="Response upper frequency [Hz]",
+                                   doc="Upper frequency of the response's outputs (the top 1/3-octave band).")
+    mode_cutoff = param.Number(default=_BELT.mode_cutoff, bounds=(1.0, 1e5), softbounds=(500.0, 10000.0),
+                               precedence=23, label="Mode cutoff [Hz]",
+                               doc="Modes up to this natural frequency are summed (at least the upper frequency).")
+    point_lateral = param.Number(default=_BELT.point_lateral * 1e3, bounds=(-1000.0, 1000.0), softbounds=(-80.0, 80.0),
+                                 step=1.0, precedence=24, label="Output points, lateral",
+                                 doc="Lateral position of the output points from the centre line.")
+    radiation_length = param.Number(default=_BELT.radiation_length * 1e3, bounds=(1.0, 10000.0),
+                                    softbounds=(50.0, 1000.0), precedence=25, label="Radiating arc",
+                                    doc="Arc of the belt, centred on the patch, whose velocity radiates (the proxy).")
+    radiation_efficiency = param.Number(default=_BELT.radiation_efficiency, bounds=(0.0, 10.0),
+                                        inclusive_bounds=(False, True), step=0.05, precedence=26,
+                                        label="Radiation efficiency σ", doc="Radiation efficiency of the proxy.")
+    horn_gain_db = param.Number(default=_BELT.horn_gain_db, bounds=(0.0, 40.0), step=0.5, precedence=27,
+                                label="Horn gain [dB]", doc="Horn-effect gain of the radiated power.")
+
+    _paths = {name: f"belt.{name}" for name in (
+        "model", "loss_factor", "rotation", "mass_per_area", "bending_x", "bending_y", "bending_xy", "tension_x",
+        "tension_y", "foundation", "loss_exponent", "loss_reference_frequency", "upper_frequency", "mode_cutoff",
+        "point_lateral", "radiation_length", "radiation_efficiency", "horn_gain_db")}
+
+    def design_changes(self, names):
+        """As :meth:`UnitAware.design_changes`; radius and width None while they follow the tread."""
+        changes = super().design_changes(names)
+        if {"auto_size", "radius", "width"} & set(names):
+            si = self.si()
+            changes["belt.radius"] = None if self.auto_size else si["radius"]
+            changes["belt.width"] = None if self.auto_size else si["width"]
+        return changes
+
+    def show(self, design):
+        super().show(design)
+        belt = design.belt
+        self.set_si({"auto_size": belt.radius is None and belt.width is None}
+                    | ({} if belt.radius is None else {"radius": belt.radius})
+                    | ({} if belt.width is None else {"width": belt.width}))
+

@@ -25,6 +25,7 @@ from core.simulation import solve_mechanics as solve_section
 from .background import BackgroundJob
 from .settings import (
     HIDDEN,
+    BeltSettings,
     DynamicsSettings,
     FootprintSettings,
     MechanicsSettings,
@@ -83,6 +84,7 @@ class AppState(param.Parameterized):
     operating = param.ClassSelector(class_=OperatingSettings, precedence=HIDDEN, doc="Operating point.")
     mechanics = param.ClassSelector(class_=MechanicsSettings, precedence=HIDDEN, doc="FE tread section.")
     dynamics = param.ClassSelector(class_=DynamicsSettings, precedence=HIDDEN, doc="Eq. 1-3 calculator inputs.")
+    belt = param.ClassSelector(class_=BeltSettings, precedence=HIDDEN, doc="The belt of the tire response.")
     selected_region = param.Integer(default=None, allow_None=True, precedence=HIDDEN,
                                     doc="Id of the groove region picked on the tread image.")
     uploads = param.Dict(default={}, precedence=HIDDEN,
@@ -112,7 +114,7 @@ class AppState(param.Parameterized):
             design = design.replace("tread", TreadDesign(pattern=pattern))
         super().__init__(design=design, units=design.units, tread=TreadSettings(), footprint=FootprintSettings(),
                          road=RoadSettings(), operating=OperatingSettings(), mechanics=MechanicsSettings(),
-                         dynamics=DynamicsSettings(), **params)
+                         dynamics=DynamicsSettings(), belt=BeltSettings(), **params)
         self._notify = notify or (lambda message: None)
         self._warn = warn or (lambda message: None)
         self._batch = batch or contextlib.nullcontext  # the app batches the page updates of one change
@@ -131,7 +133,7 @@ class AppState(param.Parameterized):
 
     def sections(self):
         """The settings objects of the sidebar and the tabs."""
-        return (self.tread, self.footprint, self.road, self.operating, self.mechanics, self.dynamics)
+        return (self.tread, self.footprint, self.road, self.operating, self.mechanics, self.dynamics, self.belt)
 
     # ------------------------------------------------------------------ changes
     @contextlib.contextmanager
@@ -291,7 +293,7 @@ class AppState(param.Parameterized):
         try:
             for settings in self.sections():
                 settings.units = design.units
-            for settings in (self.footprint, self.road, self.mechanics, self.dynamics, self.tread):
+            for settings in (self.footprint, self.road, self.mechanics, self.dynamics, self.belt, self.tread):
                 settings.show(design)
             revolutions = None
             if simulation is not None and simulation.design is design:

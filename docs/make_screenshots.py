@@ -36,11 +36,13 @@ SHOTS = [
     ("Tread", "dashboard-tread.png", "Tread", ["Tread image", "T (Eq. 4-7)", "IT (contact)"], ["Land/sea ratio"]),
     ("Footprint", "dashboard-footprint.png", "Footprint", ["P at step", "G (global", "R (road"],
      ["Equilibrium at step"]),
-    ("Time histories", "dashboard-histories.png", "Road", ["Zone and probe", "Average pressure"], []),
+    ("Histories", "dashboard-histories.png", "Road", ["Zone and probe", "Average pressure"], []),
     ("Spectra", "dashboard-spectra.png", "Operating point", ["Amplitude spectrum"], ["Pitch frequency"]),
     ("Tread dynamics", "dashboard-dynamics.png", "Operating point", [], ["Wave speed C (Eq. 1)"]),
     ("Tread mechanics", "dashboard-mechanics.png", "Operating point", ["Rib cell", "Carcass-line stress"],
      ["Rib factor"]),
+    ("Tire response", "dashboard-response.png", "Operating point", ["Belt dispersion", "Belt radial velocity",
+                                                                     "Spindle force"], ["modes"]),
 ]
 
 #: Titles of the Bokeh plots drawn on the page.

@@ -18,6 +18,7 @@ from .mechanics import MechanicsView
 from .pitch import PitchView
 from .regions import RegionTable
 from .report import ReportView
+from .response import ResponseView
 from .solving import SolvingBar
 from .spectra import SpectraView
 from .status import status_html
@@ -25,4 +26,4 @@ from .sweep import SweepView
 from .tread import TreadView
 
 __all__ = ["CompareView", "DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "PitchView", "RegionTable",
-           "ReportView", "SolvingBar", "SpectraView", "SweepView", "TabView", "TreadView", "status_html"]
+           "ReportView", "ResponseView", "SolvingBar", "SpectraView", "SweepView", "TabView", "TreadView", "status_html"]

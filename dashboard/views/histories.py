@@ -1,4 +1,4 @@
-"""The Time histories tab: zone, rib and probe forces, P_avg, centre of pressure and moments.
+"""The Histories tab: zone, rib and probe forces, P_avg, centre of pressure and moments.
 
 Each axis of each plot follows the data (a new load, an added zone or probe is in view at
 once) and keeps a user's zoom through the changes that leave the data's extent on it alone

@@ -1,4 +1,4 @@
-"""The Pitch sequence tab: the design's sequence, its order and modulation spectra, a search, and before/after.
+"""The Pitches tab: the design's sequence, its order and modulation spectra, a search, and before/after.
 
 The search (:mod:`core.tread.pitch_search`) runs in a thread of the server, one
 restart after another, and reports its best objective every 50 iterations to a

@@ -29,7 +29,7 @@ import param
 from core.errors import TreadexError
 from core.sweep import SCALARS, campbell, make_axis, make_plan, run_sweep, speed_axis, write_dataset
 from core.sweep.dataset import NOT_RUN, OK, failures
-from core.sweep.metrics import DEFAULT_METRICS
+from core.sweep.metrics import DEFAULT_METRICS, RESPONSE_METRICS
 
 from .. import plots
 from ..literal import markdown_text
@@ -203,8 +203,9 @@ class SweepView(TabView):
     """Sweep one or two design fields from the design in force (a metric against them, Campbell, the dataset);
     its second part compares the design in force with a pinned baseline (:attr:`compare`)."""
 
-    metric = param.Selector(default="overall_level", objects=list(DEFAULT_METRICS), label="Metric",
-                            doc="Scalar metric of the leading zone drawn against the parameters.")
+    metric = param.Selector(default="overall_level", objects=[*DEFAULT_METRICS, *RESPONSE_METRICS], label="Metric",
+                            doc="Scalar metric of the leading zone (or of the belt's response: each point then "
+                                "drives the belt too, about a second more) drawn against the parameters.")
     campbell_at = param.Selector(default=None, objects=[], allow_None=True, label="Campbell diagram at",
                                  doc="Value of the second parameter the Campbell diagram is drawn at.")
     dataset = param.Parameter(default=None, precedence=-1, doc="The last sweep's xarray Dataset.")
@@ -271,7 +272,11 @@ class SweepView(TabView):
         dataset = self.dataset
         if dataset is None:
             return
-        self.metric_pane.object = metric_plot(dataset, self.metric, self.units)
+        if self.metric not in dataset:  # a belt-response metric the sweep did not compute
+            self.metric_pane.object = hv.Curve([], "parameter", "metric").opts(
+                responsive=True, height=380, title=f"Run the sweep again to compute {self.metric} (the belt's response)")
+        else:
+            self.metric_pane.object = metric_plot(dataset, self.metric, self.units)
         speed = speed_axis(dataset)
         has_campbell = speed is not None and "amplitude" in dataset and dataset.sizes[speed] > 1
         other = [d for d in dataset["status"].dims if d != speed]
@@ -305,17 +310,18 @@ class SweepView(TabView):
         self.run_button.disabled, self.cancel_button.disabled = True, False
         self.bar.max, self.bar.value = total, 0
         self.status.object = f"Running: 0 of {total} points…"
-        self.job.start(lambda: self._sweep(design, axes, spectra, workers), self._report)
+        metrics = (*DEFAULT_METRICS, *([self.metric] if self.metric in RESPONSE_METRICS else []))
+        self.job.start(lambda: self._sweep(design, axes, spectra, workers, metrics), self._report)
         return True
 
-    def _sweep(self, design, axes, spectra, workers):
+    def _sweep(self, design, axes, spectra, workers, metrics=DEFAULT_METRICS):
         progress = self._progress
 
         def advanced(done, total):
             progress.update(done=done, total=total)
 
         try:
-            progress["dataset"] = run_sweep(design, axes, zone=ZONE, spectra=spectra, workers=workers,
+            progress["dataset"] = run_sweep(design, axes, metrics=metrics, zone=ZONE, spectra=spectra, workers=workers,
                                             progress=advanced, cancel=self.job.cancelled.is_set)
         except TreadexError as exc:
             progress["error"] = str(exc)

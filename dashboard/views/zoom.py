@@ -1,6 +1,6 @@
 """A user's zoom on a curve plot, kept through the updates that leave the data's extent on that axis alone.
 
-What a tire engineer expects of the *Time histories* and *Spectra* curves, axis by axis:
+What a tire engineer expects of the *Histories* and *Spectra* curves, axis by axis:
 
 * an axis follows the data: every update sets the view, and what the Reset tool
   returns to, to the extent of the data drawn on that axis (HoloViews' ``framewise``),

@@ -114,7 +114,7 @@ def chain(type_name):
 
 async def visit_everything(page):
     """Show every tab and open every sidebar card (each view and form is built)."""
-    for name in ("Footprint", "Time histories", "Spectra", "Tread dynamics", "Tread mechanics", "Report"):
+    for name in ("Footprint", "Histories", "Spectra", "Tread dynamics", "Tread mechanics", "Report"):
         await page.locator(".bk-tab").filter(has_text=name).first.click()
         await page.wait_for_timeout(1500)
     for title in ("Footprint", "Road"):

@@ -16,7 +16,7 @@ def test_every_tab_keeps_its_plot_sizing_through_an_update_and_a_units_switch(se
         return sorted((m.title.text.split(" ")[0], m.sizing_mode, m.frame_width, m.frame_height)
                       for m in doc.models if isinstance(m, Plot) and m.title is not None)
 
-    for active in range(4):  # Tread, Footprint, Time histories, Spectra
+    for active in range(4):  # Tread, Footprint, Histories, Spectra
         tabs.active = active
         before = sizing()
         assert before, f"tab {active} draws no plot"
@@ -56,7 +56,7 @@ def test_a_new_road_or_step_on_the_footprint_tab_changes_no_model_graph(served_a
     state.road.seed += 1
     template.views["Footprint"].step = 30
     assert state.revision == revision + 1 and walks == []
-    tabs.active = 2  # Time histories: HoloViews redraws, batched under one freeze
+    tabs.active = 2  # Histories: HoloViews redraws, batched under one freeze
     walks.clear()
     state.road.seed += 1
     assert len(walks) == 1

@@ -1,4 +1,4 @@
-"""The Pitch sequence tab without a browser: the search runs, its best is applied, and bad rules are refused."""
+"""The Pitches tab without a browser: the search runs, its best is applied, and bad rules are refused."""
 
 import holoviews as hv
 import pytest

@@ -53,7 +53,7 @@ def test_report_is_self_contained_and_has_every_section(simulation, text):
     assert text.count("application/json") >= 1  # the Bokeh document is embedded
     panes = _html_of(build_report(simulation))
     for heading in ("Design", "Validation notes", "Tread", "Footprint (row 0 = leading edge, top)", "Histories",
-                    "Spectra"):
+                    "Spectra", "Tire response"):
         assert f"<h2>{heading}</h2>" in panes, heading
         assert heading in text
     for section in ("tread", "footprint", "road", "operating", "compound", "analysis"):
@@ -218,3 +218,17 @@ def test_a_half_space_run_reports_its_contact_model_not_a_bedding():
     texture = simulation.run.texture
     assert "Texture pressure R from an elastic half-space" in notes and "Bedding stiffness" not in notes
     assert f"{texture.iterations} iterations in {texture.segments} solve(s)" in notes
+
+
+def test_the_tire_response_section_is_cores_summary(simulation):
+    from core.response.summary import response_summary
+    from core.simulation import respond
+
+    _, response = respond(simulation.design, warn=False)
+    summary = response_summary(simulation, response)
+    panes = _html_of(build_report(simulation))
+    section = panes[panes.index("<h2>Tire response</h2>"):]
+    assert f"<tr><th>overall radial velocity level</th><td>{summary['overall_velocity_level_db']:.1f}</td>" in section
+    assert f"<tr><th>radiated-power proxy</th><td>{summary['radiated_power_proxy_db']:.1f}</td>" in section
+    assert f"<td>{summary['modes_used']} (natural frequency up to 4000 Hz)</td>" in section
+    assert f"<tr><th>tension_x_n_m</th><td>{summary['parameters']['tension_x_n_m']:.6g}</td>" in section

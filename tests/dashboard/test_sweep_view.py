@@ -217,4 +217,20 @@ def test_choosing_a_parameter_offers_its_values_and_the_tab_is_in_the_app():
     form.second = "road.seed"
     assert form.second_values == PARAMETERS["road.seed"]
     names = list(TABS)
-    assert names.index("Sweep") == names.index("Pitch sequence") + 1 and "Compare" not in names  # a part of Sweep
+    assert names.index("Sweep") == names.index("Pitches") + 1 and "Compare" not in names  # a part of Sweep
+
+
+def test_a_belt_response_metric_is_swept_when_chosen(view):
+    from core.simulation import respond
+
+    view.metric = "overall_level"
+    _sweep(view, "road.seed", "1,2")
+    assert "overall_velocity_level" not in view.dataset  # not asked for: no belt computed
+    view.metric = "overall_velocity_level"
+    assert view.metric_pane.object.label == "" and "Run the sweep again" in view.metric_pane.object.opts.get().kwargs["title"]
+    _sweep(view, "road.seed", "1,2")
+    levels = view.dataset["overall_velocity_level"].values
+    _, response = respond(view.state.design.replace("road.seed", 2), warn=False)
+    assert levels[1] == pytest.approx(response.overall_velocity_level, rel=1e-12) and levels[0] != levels[1]
+    curve = _layers(view.metric_pane.object, hv.Curve)[0]
+    assert curve.dimension_values(1) == pytest.approx(levels, rel=1e-12)

@@ -336,12 +336,12 @@ def test_the_tread_image_has_the_same_layers_with_and_without_a_picked_groove(st
     unpicked = plots.tread_image(state.tread_result, "SI")
     picked = plots.tread_image(state.tread_result, "SI", selected=1)
     assert [type(layer) for layer in unpicked] == [type(layer) for layer in picked]
-    assert isinstance(picked.get(3), hv.Labels)  # the ids are drawn last: above the pick
-    pick = picked.get(2).dimension_values(2, flat=False)[::-1]
+    assert isinstance(picked.get(4), hv.Labels)  # the ids are drawn last: above the pick
+    pick = picked.get(3).dimension_values(2, flat=False)[::-1]
     stride = plots._stride(state.tread_result.pixel_t.shape)
     np.testing.assert_array_equal(pick == 1, state.tread_result.regions.labels[::stride, ::stride] == 1)
-    assert not unpicked.get(2).dimension_values(2).any()
-    assert "(tap a groove)" in hv.Store.lookup_options("bokeh", picked, "plot").kwargs["title"]
+    assert not unpicked.get(3).dimension_values(2).any()
+    assert "· tap a groove" in hv.Store.lookup_options("bokeh", picked, "plot").kwargs["title"]
     report = plots.tread_image(state.tread_result, "SI", interactive=False)
     assert "tap" not in hv.Store.lookup_options("bokeh", report, "plot").kwargs["title"]
 

@@ -28,7 +28,7 @@ def test_page_loads_with_results_no_console_error_and_no_outside_request(app):
     assert int(app.attr("regions")) == 9  # summer-4rib: 3 grooves, 4 sipes, 2 shoulder slots
     pitch = float(app.attr("pitch-hz"))
     assert pitch > 0 and f"pitch tone {pitch:.1f} Hz at " in app.status().inner_text()
-    for name in ("Footprint", "Time histories", "Spectra", "Tread dynamics", "Tread mechanics"):
+    for name in ("Footprint", "Histories", "Spectra", "Tread dynamics", "Tread mechanics"):
         app.tab(name)
         app.page.locator(".bk-Canvas, canvas, table").first.wait_for(timeout=60_000)
     app.page.wait_for_timeout(1000)
@@ -66,7 +66,7 @@ def test_clicking_the_p_map_adds_a_probe_to_the_histories(app):
     revision = app.revision()
     app.click_data("P at step", 0.0, 0.0)  # the element at the patch centre
     app.wait_revision_above(revision)
-    app.tab("Time histories")
+    app.tab("Histories")
     chosen = app.page.locator(".choices__list--multiple .choices__item").filter(has_text=re.compile(r"probe \d+,\d+"))
     expect(chosen.first).to_be_visible(timeout=30_000)  # the new probe is plotted
     assert app.console_errors == []
@@ -165,7 +165,7 @@ def test_two_sessions_stay_isolated(open_app):
 
 
 def test_the_units_switch_relabels_the_app_and_fetches_nothing_outside(app):
-    for name in ("Footprint", "Time histories", "Spectra", "Tread dynamics", "Report", "Tread"):
+    for name in ("Footprint", "Histories", "Spectra", "Tread dynamics", "Report", "Tread"):
         app.tab(name)  # every tab rendered once: hidden tabs must not fetch anything later either
         app.page.wait_for_timeout(800)
     speed = app.page.locator(".w-operating-speed")

@@ -12,10 +12,10 @@ pytestmark = pytest.mark.filterwarnings(
 #: Window sizes a designer opens the app in: a 1366 × 768 laptop and a 1920 × 1080 desktop.
 SIZES = [(1366, 768), (1920, 1080)]
 #: Each tab and what shows once it has drawn: a plot's title start, or a text.
-TABS = {"Tread": "Tread image", "Footprint": "P at step", "Time histories": "Zone and probe",
-        "Spectra": "Amplitude spectrum", "Pitch sequence": "Order coefficients", "Sweep": "Run a sweep",
+TABS = {"Tread": "Tread image", "Footprint": "P at step", "Histories": "Zone and probe",
+        "Spectra": "Amplitude spectrum", "Pitches": "Order coefficients", "Sweep": "Run a sweep",
         "Tread dynamics": "text:Wave speed C",
-        "Tread mechanics": "FRF phase",
+        "Tread mechanics": "FRF phase", "Tire response": "Spindle force",
         "Report": "text:Validation notes"}
 
 #: What does not fit in the main area (the sidebar's right edge to the window's): every element, through

@@ -1,4 +1,4 @@
-"""The Pitch sequence tab in real headless chromium: analyse, optimise with progress, apply, before and after."""
+"""The Pitches tab in real headless chromium: analyse, optimise with progress, apply, before and after."""
 
 import pytest
 from playwright.sync_api import expect
@@ -33,7 +33,7 @@ def _pick_variable_pitch(app):
 
 
 def test_a_tread_without_a_sequence_says_so_and_cannot_be_optimised(app):
-    app.tab("Pitch sequence")
+    app.tab("Pitches")
     expect(app.page.locator(".w-pitch-summary").get_by_text("lays out no pitch sequence")).to_be_visible(
         timeout=30_000)
     expect(app.page.locator(".w-pitch-optimise button")).to_be_disabled()
@@ -41,7 +41,7 @@ def test_a_tread_without_a_sequence_says_so_and_cannot_be_optimised(app):
 
 def test_an_optimised_sequence_is_applied_and_compared(app):
     _pick_variable_pitch(app)
-    app.tab("Pitch sequence")
+    app.tab("Pitches")
     summary = app.page.locator(".w-pitch-summary")
     expect(summary.get_by_text("66 pitches")).to_be_visible(timeout=30_000)
     expect(summary.get_by_text("0.3110")).to_be_visible()  # the library sequence's tonal peak
@@ -66,7 +66,7 @@ def test_an_optimised_sequence_is_applied_and_compared(app):
 
 def test_a_long_search_can_be_cancelled_and_keeps_its_best(app):
     _pick_variable_pitch(app)
-    app.tab("Pitch sequence")
+    app.tab("Pitches")
     _type(app, "iterations", 100_000)
     live = _optimise(app)
     revision = app.revision()

@@ -53,7 +53,7 @@ def test_the_one_third_octave_levels_are_drawn_and_the_spectra_come_back(app):
 
 
 def test_a_panned_time_window_survives_a_new_load_and_the_force_axis_follows(app):
-    app.tab("Time histories")
+    app.tab("Histories")
     title = "Zone and probe force histories"
     app.page.wait_for_function(f"() => ({FRAME_TITLED})('{title}')", timeout=30_000)
     app.page.wait_for_timeout(1000)
@@ -79,7 +79,7 @@ def test_downloading_the_report_leaves_the_page_fetching_nothing_outside(app, tm
     with app.page.expect_download(timeout=120_000) as info:
         app.page.locator(".w-report-download button, .w-report-download a").first.click()
     info.value.save_as(tmp_path / "report.html")
-    for name in ("Footprint", "Time histories", "Spectra", "Tread"):
+    for name in ("Footprint", "Histories", "Spectra", "Tread"):
         app.tab(name)
         app.page.wait_for_timeout(500)
     revision = app.revision()
