@@ -155,8 +155,9 @@ def test_a_half_space_project_opens():
 def test_the_road_settings_carry_the_contact_fields(state):
     state.road.contact = "halfspace"
     assert state.design.road.contact == "halfspace"
-    state.road.auto_contact_grid = False
-    state.road.contact_element_size = 1.0  # [mm]
+    with state.hold():  # one change: the default 0.5 mm cell alone would be a solve on 16 cells an element
+        state.road.auto_contact_grid = False
+        state.road.contact_element_size = 1.0  # [mm]
     assert state.design.road.contact_element_size == pytest.approx(1e-3)
     assert state.simulation.run.texture.subdivision == (2, 2)
     state.road.auto_contact_grid = True
