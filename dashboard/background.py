@@ -11,8 +11,26 @@ import threading
 
 import panel as pn
 
+from core.errors import TreadexError
+
 #: How often a session looks at a running job's progress [ms].
 POLL_MS = 250
+
+
+def record_outcome(outcome, compute, what):
+    """Run ``compute()`` (in a job's thread) into ``outcome``: its value as ``"result"``, or a failure's one-line
+    message as ``"error"`` (a TreadexError's own; any other error named after ``what``), then ``"done"``.
+
+    No error is lost in the thread: the session's poll reads the outcome and says it.
+    """
+    try:
+        outcome["result"] = compute()
+    except TreadexError as exc:
+        outcome["error"] = str(exc).splitlines()[0]
+    except Exception as exc:  # noqa: BLE001 - said, not lost in the thread
+        outcome["error"] = f"{what}: {type(exc).__name__}: {exc}"
+    finally:
+        outcome["done"] = True
 
 
 class BackgroundJob:

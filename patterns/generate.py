@@ -233,18 +233,14 @@ def _summer_strip(pitches):
     return contact, sipes, meta
 
 
-def photo_summer():
-    """A photograph-like image of four pitches of summer-4rib: light from the left, vignetting, noise, JPEG, 3°."""
-    from .realistic import photo_like
-
-    contact, _, base = _summer_strip(4)
-    image = photo_like(contact, seed=SEED, rotation_deg=3.0, margin_px=24)
-    meta = {
-        "description": "Photograph-like image of an unwrapped summer-4rib strip (four 30 mm pitches): light falling "
-        "off from the left, vignetting, sensor noise, blur, JPEG, turned 3 degrees, a dark table around it.",
+def _realistic_meta(image, base, description, **options):
+    """Metadata of a photo- or print-like strip of four summer-4rib pitches: its settings and its truth."""
+    return {
+        "description": description,
         "width_mm": base["width_mm"],
         "length_mm": 4 * base["length_mm"],
         "mode": "image",
+        **options,
         "method": "auto",
         "deskew": True,
         "crop": "auto",
@@ -253,7 +249,17 @@ def photo_summer():
         "truth": {"pattern": "summer-4rib", "pitches": 4, "rotation_deg": image.rotation_deg,
                   "margin_px": image.margin_px, "groove_centres_mm": [40.0, 80.0, 120.0]},
     }
-    return image.pixels, meta
+
+
+def photo_summer():
+    """A photograph-like image of four pitches of summer-4rib: light from the left, vignetting, noise, JPEG, 3°."""
+    from .realistic import photo_like
+
+    contact, _, base = _summer_strip(4)
+    image = photo_like(contact, seed=SEED, rotation_deg=3.0, margin_px=24)
+    return image.pixels, _realistic_meta(
+        image, base, "Photograph-like image of an unwrapped summer-4rib strip (four 30 mm pitches): light falling "
+        "off from the left, vignetting, sensor noise, blur, JPEG, turned 3 degrees, a dark table around it.")
 
 
 def print_summer():
@@ -262,22 +268,10 @@ def print_summer():
 
     contact, sipes, base = _summer_strip(4)
     image = print_like(contact, seed=SEED, rotation_deg=-2.0, margin_px=24, dotted=sipes)
-    meta = {
-        "description": "Ink footprint of a summer-4rib strip (four 30 mm pitches) scanned from paper: blotchy ink, "
+    return image.pixels, _realistic_meta(
+        image, base, "Ink footprint of a summer-4rib strip (four 30 mm pitches) scanned from paper: blotchy ink, "
         "paper texture, ink holes and stray specks, closed sipes printed as dotted lines, turned -2 degrees.",
-        "width_mm": base["width_mm"],
-        "length_mm": 4 * base["length_mm"],
-        "mode": "image",
-        "invert": True,
-        "method": "auto",
-        "deskew": True,
-        "crop": "auto",
-        "tire_size": "205/55R16",
-        "annotations": [],
-        "truth": {"pattern": "summer-4rib", "pitches": 4, "rotation_deg": image.rotation_deg,
-                  "margin_px": image.margin_px, "groove_centres_mm": [40.0, 80.0, 120.0]},
-    }
-    return image.pixels, meta
+        invert=True)
 
 
 #: Library name → generating function.

@@ -18,7 +18,7 @@ from core.road.comparison import design_contact_comparison
 
 from .. import plots
 from .. import units as du
-from ..background import BackgroundJob
+from ..background import BackgroundJob, record_outcome
 
 #: Frame height and largest width of each R map [px]: two side by side in a 1366 px window.
 MAP_HEIGHT, MAP_WIDTH = 240, 300
@@ -70,14 +70,8 @@ class ContactView(Viewer):
             outcome["iterations"] = iterations
 
         def work():
-            try:
-                outcome["comparison"] = design_contact_comparison(simulation, progress=progress)
-            except TreadexError as exc:
-                outcome["error"] = str(exc).splitlines()[0]
-            except Exception as exc:  # noqa: BLE001 - said, not lost in the thread
-                outcome["error"] = f"contact comparison: {type(exc).__name__}: {exc}"
-            finally:
-                outcome["done"] = True
+            record_outcome(outcome, lambda: design_contact_comparison(simulation, progress=progress),
+                           "contact comparison")
 
         self.job.start(work, lambda: self._report(outcome, simulation))
         return True
@@ -96,7 +90,7 @@ class ContactView(Viewer):
             self.state.reject(outcome["error"])
             return
         self._design, self._extent = simulation.design, _extent(simulation)
-        self.comparison = outcome["comparison"]
+        self.comparison = outcome["result"]
         self._draw()
 
     def _new_design(self, event):

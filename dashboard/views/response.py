@@ -16,12 +16,11 @@ import numpy as np
 import panel as pn
 import param
 
-from core.errors import TreadexError
 from core.response.belt import natural_frequency
 from core.response.summary import response_summary
 from core.simulation import respond
 
-from ..background import BackgroundJob
+from ..background import BackgroundJob, record_outcome
 from ..forms import SettingsForm
 from ..literal import markdown_text
 from .base import TabView
@@ -81,14 +80,7 @@ class ResponseView(TabView):
         self.status.object = "Computing the belt response…"
 
         def work():
-            try:
-                outcome["result"] = respond(design, warn=False)
-            except TreadexError as exc:
-                outcome["error"] = str(exc).splitlines()[0]
-            except Exception as exc:  # noqa: BLE001 - said, not lost in the thread
-                outcome["error"] = f"belt response: {type(exc).__name__}: {exc}"
-            finally:
-                outcome["done"] = True
+            record_outcome(outcome, lambda: respond(design, warn=False), "belt response")
 
         job = self.job
         self.job.start(work, lambda: self._finished(job, outcome))
