@@ -1,11 +1,11 @@
 """``treadex tread-frf``: transient FE of a tread block, carcass-line FRF (paper Fig. 4-7)."""
 
-import argparse
 import sys
 import warnings
 
-from ._common import add_json_option, add_units_option, emit_json, positive, units_of
-from ._tread_args import add_section_options, element_size_of, section_from_args, section_report
+from ..paper import UPPER_FREQUENCY
+from ._common import emit_json, positive
+from ._fe_args import add_fe_command, open_fe_case
 
 EPILOG = """example (the paper's tread and compound):
   treadex tread-frf --tread-height-in 0.3 --modulus 520 --weight-density 0.0415 --units us
@@ -15,32 +15,29 @@ NODES = ("A", "B", "C", "D")
 
 
 def register(subparsers):
-    parser = subparsers.add_parser(
-        "tread-frf",
+    add_fe_command(
+        subparsers, "tread-frf",
         help="FRF carcass line / driving point of a tread block and its natural frequency (Fig. 4-7)",
         description="Band-limited impulsive contact pressure on the block's symmetry line, Newmark "
         "average-acceleration integration on a reflection-free base, FRF of the carcass-line "
         "vertical stress at nodes A-D over the driving-point stress; compared with the quarter-wave "
         "rod C/(4H) and the FE modal estimate (block clamped at the carcass line).",
-        epilog=EPILOG,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=EPILOG, run=run, options=_options,
     )
-    add_section_options(parser, ratio=False)
+
+
+def _options(parser):
     parser.add_argument("--steps", type=int, default=128, help="time steps N (default 128; any count >= 8)")
-    parser.add_argument("--fmax", type=positive, default=2500.0, help="upper frequency [Hz] (default 2500)")
+    parser.add_argument("--fmax", type=positive, default=UPPER_FREQUENCY, help="upper frequency [Hz] (default %(default)g)")
     parser.add_argument("--time-step-ms", type=positive, help="time step [ms] (default Eq. 3)")
-    add_units_option(parser)
-    add_json_option(parser)
-    parser.set_defaults(run=run)
 
 
 def run(args):
     from ..mechanics.fe_dynamic import tread_frf, tread_modes
     from ..mechanics.section import TreadMeshWarning
 
-    units = units_of(args)
-    section = section_from_args(args, units)
-    size = element_size_of(args, None)
+    case = open_fe_case(args, None)
+    units, section, size = case.units, case.section, case.element_size
     step = None if args.time_step_ms is None else args.time_step_ms * 1e-3
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", TreadMeshWarning)
@@ -48,8 +45,7 @@ def run(args):
     for warning in caught:  # one line each, like the errors
         print(f"treadex tread-frf: warning: {warning.message}", file=sys.stderr)
     modes = tread_modes(section, frf.element_size)
-    report = {
-        "units": units.name,
+    report = case.report({
         "peak_frequency_hz": frf.peak_frequency,
         "rod_frequency_hz": frf.rod_frequency,
         "modal_frequency_hz": modes.vertical_frequency,
@@ -70,8 +66,7 @@ def run(args):
         "reflection_time_ms": frf.reflection_time * 1e3,
         "window_ms": frf.time[-1] * 1e3,
         "degrees_of_freedom": frf.degrees_of_freedom,
-        "section": section_report(section, units),
-    }
+    })
     if args.json:
         emit_json(report)
         return 0

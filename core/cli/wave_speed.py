@@ -4,7 +4,8 @@ import argparse
 import sys
 
 from ..mechanics.dynamics import discretise, wave_speed, wave_speed_from_density
-from ._common import positive, add_json_option, add_units_option, emit_json, units_of
+from ..paper import UPPER_FREQUENCY
+from ._common import add_json_option, add_units_option, emit_json, positive, units_of
 
 EPILOG = """example (the paper's compound):
   treadex wave-speed --modulus 520 --weight-density 0.0415 --units us --tread-height 0.3
@@ -29,7 +30,7 @@ def register(subparsers):
     parser.add_argument("--tread-height", type=positive, help="tread height h [m or in]")
     parser.add_argument("--modes", type=int, default=3, help="rod modes to list (default 3)")
     parser.add_argument(
-        "--fmax", type=positive, default=2500.0, help="upper frequency of interest [Hz] (default 2500)"
+        "--fmax", type=positive, default=UPPER_FREQUENCY, help="upper frequency of interest [Hz] (default %(default)g)"
     )
     parser.add_argument("--steps", type=int, default=128, help="time steps N (default 128)")
     add_units_option(parser)

@@ -16,6 +16,7 @@ import numpy as np
 from .. import _checks
 from .._checks import positive_scalar
 from ..errors import TreadexError
+from ..paper import UPPER_FREQUENCY
 from ..units import STANDARD_GRAVITY
 
 #: Elements per wavelength needed for undistorted transient waves [1]_.
@@ -257,7 +258,7 @@ class TreadDiscretisation:
     natural_frequencies: tuple  #: rod f_n [Hz], empty without a tread height
 
 
-def discretise(wave_speed, upper_frequency=2500.0, steps=128, tread_height=None, modes=3):
+def discretise(wave_speed, upper_frequency=UPPER_FREQUENCY, steps=128, tread_height=None, modes=3):
     """Chain Eq. 2-3 and the rod model for one wave speed (the paper's worked example).
 
     Parameters

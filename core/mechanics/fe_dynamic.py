@@ -31,6 +31,7 @@ from . import plane_strain as fe
 from ..budget import FE_BYTES_PER_STEP, check_memory
 from .._checks import positive_scalar
 from ..errors import TreadexError
+from ..paper import UPPER_FREQUENCY
 from .dynamics import (
     frequency_resolution,
     rod_natural_frequencies,
@@ -80,7 +81,7 @@ class TreadModes:
     vertical_frequency: float  #: frequency of the mode with the largest vertical mass [Hz]
 
 
-def band_limited_pulse(time_step, steps, upper_frequency=2500.0, taps=None):
+def band_limited_pulse(time_step, steps, upper_frequency=UPPER_FREQUENCY, taps=None):
     """Impulsive force history: a Hann-windowed low-pass FIR impulse response (Fig. 3).
 
     The paper made its load increments by inverse-transforming a digitally
@@ -237,7 +238,7 @@ def carcass_nodes(section):
     return np.linspace(0.0, section.block_width / 2, 4)
 
 
-def tread_frf(section=None, element_size=None, time_step=None, steps=128, upper_frequency=2500.0,
+def tread_frf(section=None, element_size=None, time_step=None, steps=128, upper_frequency=UPPER_FREQUENCY,
               amplitude=1.0e4, base_depth=None, base_width=None):
     """FRF from driving-point to carcass-line vertical stress of a tread block (Fig. 4-6).
 
@@ -393,7 +394,7 @@ def plane_strain_modes(mesh, section, count=6, clamped=("carcass",), rollers=("s
     return TreadModes(frequencies, fraction, float(frequencies[np.argmax(fraction)]))
 
 
-def tread_modes(section=None, element_size=None, count=6, upper_frequency=2500.0):
+def tread_modes(section=None, element_size=None, count=6, upper_frequency=UPPER_FREQUENCY):
     """Modal estimate of the tread natural frequency: the block clamped at the carcass line.
 
     The block and its undertread (periodic with the groove spacing) on a rigid

@@ -29,6 +29,7 @@ from .. import _checks
 from .._checks import positive_scalar
 from ..errors import TreadexError, TreadexWarning
 from ..mechanics.dynamics import frequency_resolution, nyquist_frequency
+from ..paper import UPPER_FREQUENCY
 
 
 @dataclass(frozen=True)
@@ -90,7 +91,7 @@ def rolling_kinematics(
     revolutions=None,
     distance=None,
     duration=None,
-    upper_frequency=2500.0,
+    upper_frequency=UPPER_FREQUENCY,
 ):
     """Time step and step count of a run given in revolutions, distance or duration.
 

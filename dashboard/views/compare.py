@@ -14,6 +14,7 @@ import panel as pn
 import param
 
 from core.errors import TreadexError
+from core.paper import UPPER_FREQUENCY
 from core.sweep import compare
 from core.sweep.metrics import band_centres
 
@@ -133,7 +134,7 @@ class CompareView(TabView):
     def _bands(self, baseline, simulation, zone):
         comparison = self.comparison(baseline, simulation, zone)
         if comparison is None:  # the bands at no change: a plot keeps the kind of axis of its first drawing
-            upper = simulation.design.analysis.upper_frequency if simulation is not None else 2500.0
+            upper = simulation.design.analysis.upper_frequency if simulation is not None else UPPER_FREQUENCY
             centres = [f"{c:g}" for c in band_centres(upper)]
             return hv.Bars((centres, np.zeros(len(centres))), "band [Hz]", "B − A").opts(
                 responsive=True, height=300, ylabel="B − A [dB]", xrotation=60, framewise=True,

@@ -40,10 +40,11 @@ def test_rib_factor_table_output():
 
 def test_tread_static_json():
     report = _json("tread-static", "--block-width-in", "0.6")
-    assert 0.7 < report["edge_to_center_ratio"] < 0.95
+    assert 0.7 < report["edge_to_centre_ratio"] < 0.95
+    assert "edge_to_center_ratio" not in report  # British spelling, as every other key
     assert len(report["carcass_stress"]) == len(report["carcass_x_mm"])
     root = _json("tread-static", "--block-width-in", "0.6", "--undertread-in", "0")
-    assert 1.0 < root["edge_to_center_ratio"] < 1.25
+    assert 1.0 < root["edge_to_centre_ratio"] < 1.25
 
 
 def test_tread_frf_json_at_the_paper_compound():
