@@ -3,15 +3,18 @@
 The pipeline runs one way, a subpackage per stage::
 
     tread (image → T, IT) ─┐
-    contact (G, Eq. 4-8) ──┼─► rolling (Eq. 7-8 at every step) ─► spectra
+    contact (G, Eq. 4-8) ──┼─► rolling (Eq. 7-8 at every step) ─► spectra ─► response (the belt)
     road (h → R) ──────────┘
     mechanics (Eq. 1-3, FE of the tread section: where the method holds)
+    pitch (the pitch sequence's design), sweep (many designs, one dataset)
 
 A :class:`~core.design.Design` describes everything that determines a result, and
-:func:`~core.design.simulate` is the one path from a design to it. The names below
+:func:`~core.simulation.simulate` is the one path from a design to it. The names below
 are the workflow; everything else is in the subpackages (``core.tread``,
-``core.contact``, ``core.road``, ``core.rolling``, ``core.mechanics``) and the small
-shared modules (``units``, ``errors``, ``grid``, ``spectra``, ``paper``, ``design``).
+``core.contact``, ``core.road``, ``core.rolling``, ``core.mechanics``,
+``core.response``, ``core.sweep``, ``core.cli``) and the small shared modules
+(``units``, ``errors``, ``grid``, ``spectra``, ``paper``, ``design``, ``simulation``,
+``pitch``, ``cache``, ``budget``, …).
 
 Names load lazily, so the command line starts without importing scipy.signal,
 scikit-image or scikit-fem until a command needs them.
@@ -25,7 +28,8 @@ __version__ = "0.1.0"
 
 _getattr, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["cache", "contact", "design", "errors", "grid", "mechanics", "paper", "road", "rolling", "simulation", "spectra", "sweep", "tread",
+    submodules=["budget", "cache", "cli", "cluster", "contact", "design", "embedded", "errors", "grid", "jsonfile",
+                "mechanics", "paper", "pitch", "response", "road", "rolling", "simulation", "spectra", "sweep", "tread",
                 "units"],
     submod_attrs={
         "design": ["Design", "EmbeddedFile"],

@@ -3,6 +3,7 @@
 :mod:`~core.response.belt` holds the belt's parameters and its natural-frequency
 equation, :mod:`~core.response.modes` the mode shapes and modal masses,
 :mod:`~core.response.forcing` the projection of the rolled patch forces on the modes,
+:mod:`~core.response.rotation` the Doppler shift of the rotating belt's waves,
 :mod:`~core.response.receptance` the modal receptances, :mod:`~core.response.spindle`
 the spindle force, :mod:`~core.response.radiation` the radiated-power proxy, and
 :mod:`~core.response.response` the forced response that composes them, and
@@ -14,7 +15,7 @@ import lazy_loader as _lazy
 
 __getattr__, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["belt", "forcing", "modes", "radiation", "receptance", "response", "spindle", "summary"],
+    submodules=["belt", "forcing", "modes", "radiation", "receptance", "response", "rotation", "spindle", "summary"],
     submod_attrs={
         "belt": ["Belt", "MODELS", "natural_frequency", "plate_stiffness"],
         "modes": ["BeltModes", "belt_modes"],

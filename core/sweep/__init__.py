@@ -8,8 +8,8 @@ gives an xarray Dataset with the axes as dimensions. :func:`compare` sets two de
 side by side; :func:`campbell` reads the excitation against speed and frequency.
 """
 
-from .campbell import Campbell, campbell, speed_axis
-from .compare import changed_fields, compare
+from .campbell_diagram import Campbell, campbell, speed_axis
+from .comparison import changed_fields, compare
 from .axes import Axis, make_axis, parse_axis, parse_values, resolve_path
 from .dataset import base_design, read_dataset, write_dataset
 from .metrics import SCALARS

@@ -5,7 +5,8 @@ The stages, each a module: :mod:`~core.tread.image` (decode, scale), :mod:`~core
 :mod:`~core.tread.print_cleanup` (dotted sipes), :mod:`~core.tread.corrections` (brush strokes),
 :mod:`~core.tread.regions` (groove regions and rib-height annotations),
 :mod:`~core.tread.rib_factor` (T of a non-contacting rib), :mod:`~core.tread.pitch`
-(the pitch sequence around the circumference), :mod:`~core.tread.grid` (area
+(the pitch sequence around the circumference; its design in :mod:`~core.tread.pitch_design`,
+:mod:`~core.tread.pitch_constraints` and :mod:`~core.tread.pitch_search`), :mod:`~core.tread.grid` (area
 averaging onto the element grid) and :mod:`~core.tread.pattern` (the
 :class:`TreadPattern` value); :mod:`~core.tread.pipeline` runs them in order and
 :mod:`~core.tread.library` names the shipped patterns.
@@ -15,8 +16,8 @@ import lazy_loader as _lazy
 
 __getattr__, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["corrections", "geometry", "grid", "image", "library", "pattern", "pipeline", "pitch", "print_cleanup",
-                "regions", "rib_factor", "segmentation"],
+    submodules=["corrections", "geometry", "grid", "image", "library", "pattern", "pipeline", "pitch", "pitch_constraints",
+                "pitch_design", "pitch_search", "print_cleanup", "regions", "rib_factor", "segmentation"],
     submod_attrs={
         "image": ["DecodedImage", "decode_tread_image", "otsu_threshold"],
         "regions": ["Annotation", "GrooveRegion", "GrooveRegions", "label_grooves", "load_annotations",

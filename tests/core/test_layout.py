@@ -17,7 +17,8 @@ CORE = Path(core.__file__).resolve().parent
 #: Modules that present the UI and may import it.
 UI_FACES = {"core.cli.serve", "core.cli.report"}
 UI_PACKAGES = {"dashboard", "panel", "holoviews", "bokeh", "param"}
-SUBPACKAGES = ("core.tread", "core.contact", "core.road", "core.rolling", "core.mechanics")
+#: The pipeline's stages, each a subpackage that names its API.
+SUBPACKAGES = ("core.tread", "core.contact", "core.road", "core.rolling", "core.mechanics", "core.response", "core.sweep")
 
 
 def module_files():
@@ -156,15 +157,49 @@ def test_stages_depend_downstream_only():
             assert not any(t.startswith(("core.tread", "core.contact", "core.road", "core.rolling")) for t in targets)
 
 
-@pytest.mark.parametrize("package", ["core", *SUBPACKAGES])
+#: Every package of core, found on disk.
+PACKAGES = sorted(name for name, path in MODULES.items() if path.name == "__init__.py")
+
+
+def test_the_stages_are_packages():
+    assert set(SUBPACKAGES) <= set(PACKAGES)
+
+
+@pytest.mark.parametrize("package", PACKAGES)
 def test_exports_resolve_and_no_name_shadows_a_submodule(package):
     module = importlib.import_module(package)
     submodules = {info.name for info in pkgutil.iter_modules(module.__path__)}
-    for name in module.__all__:
-        value = getattr(module, name)
-        assert value is not None, name
-        if name in submodules:  # a submodule listed as such, never a function of the same name
-            assert getattr(value, "__name__", "") == f"{package}.{name}", name
+    for name in getattr(module, "__all__", ()):
+        assert getattr(module, name) is not None, name
+    for name in submodules:  # the package's attribute of a submodule's name is that submodule, never a function
+        value = getattr(module, name, None)
+        if value is not None:
+            assert getattr(value, "__name__", "") == f"{package}.{name}", f"{package}.{name} is shadowed by {value!r}"
+
+
+def _lazy_submodules(package):
+    """The ``submodules=[...]`` of a package ``__init__`` that attaches lazily, or None."""
+    tree = ast.parse(MODULES[package].read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.keyword) and node.arg == "submodules" and isinstance(node.value, ast.List):
+            return {elt.value for elt in node.value.elts}
+    return None
+
+
+LAZY_PACKAGES = [p for p in PACKAGES if _lazy_submodules(p) is not None]
+
+
+def test_the_lazy_packages_are_found():
+    assert {"core", "core.tread", "core.response", "core.mechanics"} <= set(LAZY_PACKAGES)
+
+
+@pytest.mark.parametrize("package", LAZY_PACKAGES)
+def test_every_public_submodule_is_in_its_package_lazy_list(package):
+    public = {info.name for info in pkgutil.iter_modules([str(MODULES[package].parent)])
+              if not info.name.startswith("_")}
+    listed = _lazy_submodules(package)
+    assert public - listed == set(), f"{package}: not in the lazy list"
+    assert listed - public == set(), f"{package}: listed but not a submodule"
 
 
 def test_core_api_is_curated():
