@@ -5,9 +5,11 @@ STAMP  := $(VENV)/.installed
 
 .PHONY: test serve venv chromium
 
-# The suite without a browser on both cores (a file's tests stay on one worker: its fixtures are shared), then
-# the browser tests alone: they measure a served app, and a second worker's load would be theirs too.
+# The linter first (ruff, configured in pyproject.toml); then the suite without a browser on both cores (a file's
+# tests stay on one worker: its fixtures are shared), then the browser tests alone: they measure a served app, and
+# a second worker's load would be theirs too.
 test: venv chromium
+	$(PYTHON) -m ruff check .
 	$(PYTHON) -m pytest -n 2 --dist loadfile --ignore=tests/dashboard/browser
 	$(PYTHON) -m pytest tests/dashboard/browser
 
