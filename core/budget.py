@@ -29,6 +29,19 @@ ROLL_BYTES_PER_ELEMENT = 160
 FE_BYTES_PER_VERTEX = 48_000
 #: Bytes per time step of an FE dynamic analysis's drive and output histories.
 FE_BYTES_PER_STEP = 8 * 64
+#: Peak bytes per element of the tread's element grid: T, IT, the contact fraction and their float32
+#: averaging (measured 32-45 B on summer-4rib from 0.5 mm to 0.15 mm elements).
+TREAD_BYTES_PER_ELEMENT = 48
+#: Peak bytes per element row and image column of the tread's averaging: the rows are averaged first,
+#: in float32, and the product is copied to float64 before the columns are (:func:`core.grid.area_average`).
+TREAD_BYTES_PER_ROW_PIXEL = 4 + 8
+#: Peak bytes per image row placed around the band by a pitch layout: its overlap weights, their indices
+#: and the sparse matrix built from them (:func:`core.tread.pitch.pitch_row_weights`).
+TREAD_BYTES_PER_BAND_ROW = 160
+#: Peak bytes per pixel of a tread image's analysis after decoding: grey, opacity, the segmentation,
+#: the groove labels, their distance transform and widths, pixel-level T (measured 21-37 B, 2000-4000 px
+#: square images, otsu and auto with deskew, plus the 5 B of the image itself).
+TREAD_BYTES_PER_PIXEL = 48
 
 
 def memory_budget():
@@ -99,3 +112,46 @@ def check_memory(what, count, noun, bytes_each):
         raise TreadexError(f"{what}: {shown} {noun} need ≈ {format_bytes(need)} "
                            f"(budget {format_bytes(budget)}, {BUDGET_VARIABLE})")
     return need
+
+
+def check_grid(what, shape, noun, need, advice):
+    """Refuse a grid of ``shape`` whose estimated peak ``need`` exceeds the budget, saying what to change.
+
+    Parameters
+    ----------
+    what : str
+        The input and its value, as the message names them (``"element_size: 1e-06 m"``).
+    shape : tuple of float
+        The grid's (rows, cols) [-], as estimated before allocating it.
+    noun : str
+        What the grid is (``"element grid"``, ``"image"``).
+    need : float
+        Its estimated peak [bytes].
+    advice : str
+        What the user can change (``"use a larger element"``).
+
+    Returns
+    -------
+    float
+        ``need`` [bytes].
+
+    Raises
+    ------
+    TreadexError
+        ``"element_size: 1e-05 m would need a 19,852 × 16,000 element grid (≈ 15 GB), above the
+        2.1 GB budget (TREADEX_MEMORY_MB); use a larger element"``.
+
+    Examples
+    --------
+    >>> check_grid("element_size: 1e-05 m", (19_852, 16_000), "element grid", 19_852 * 16_000 * 48.0,
+    ...            "use a larger element")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    core.errors.TreadexError: element_size: 1e-05 m would need a 19,852 × 16,000 element grid (≈ 15 GB), above ...
+    """
+    budget = memory_budget()
+    if not float(need) <= budget:  # NaN and inf too
+        rows, cols = (f"{n:,.0f}" if n < 1e15 else f"{n:.3g}" for n in shape)
+        raise TreadexError(f"{what} would need a {rows} × {cols} {noun} (≈ {format_bytes(need)}), above the "
+                           f"{format_bytes(budget)} budget ({BUDGET_VARIABLE}); {advice}")
+    return float(need)

@@ -101,6 +101,23 @@ def estimate_rotation(grey, max_rotation=MAX_ROTATION, step=ROTATION_STEP):
     return float(-(angles[best] + offset * step))
 
 
+def turned_shape(shape, rotation_deg):
+    """(rows, cols) of an image of ``shape`` turned by ``rotation_deg`` and grown to hold it all [pixels].
+
+    The bounding box of the turned corners, as :func:`skimage.transform.rotate` with
+    ``resize=True`` sizes its output (to within a pixel): what :func:`deskew` will allocate.
+
+    Examples
+    --------
+    >>> turned_shape((100, 200), 0.0), turned_shape((100, 200), 90.0)
+    ((100, 200), (200, 100))
+    """
+    angle = np.deg2rad(rotation_deg)
+    cos, sin = abs(np.cos(angle)), abs(np.sin(angle))
+    rows, cols = shape
+    return int(np.ceil(rows * cos + cols * sin - 1e-9)), int(np.ceil(rows * sin + cols * cos - 1e-9))
+
+
 def deskew(grey, opaque, rotation_deg):
     """The image turned back by ``rotation_deg`` (grown to hold it all), and its opacity.
 

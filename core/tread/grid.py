@@ -20,13 +20,20 @@ pitch, and the same averaging holds in the stretched coordinate.
 import numpy as np
 
 from .. import _checks
+from ..budget import TREAD_BYTES_PER_ELEMENT, TREAD_BYTES_PER_ROW_PIXEL, check_grid
 from ..errors import TreadexError
 from ..grid import area_average, overlap_matrix
 
 #: Contacting fraction at or above which an element's IT is 1 [-].
 IT_THRESHOLD = 0.5
-#: Default element size [m].
+#: Default element size [m] (the paper's).
 DEFAULT_ELEMENT_SIZE = 1e-3
+#: Smallest plausible element [m]: six times finer than the finest sipe (0.3 mm) and about a 600 dpi
+#: scan's pixel; a finer element resolves nothing the image holds and only costs memory.
+MIN_ELEMENT_SIZE = 0.05e-3
+#: Largest plausible element [m]: a car tread's blocks are 20-40 mm long; a coarser element averages
+#: the pattern, and with it the excitation, away.
+MAX_ELEMENT_SIZE = 20e-3
 
 
 def element_count(extent, size, name="element size"):
@@ -46,6 +53,59 @@ def element_count(extent, size, name="element size"):
     count = extent / size
     _checks.grid_size(name, count, bytes_each=8.0)
     return max(1, int(round(count)))
+
+
+def element_grid(extent, element_size, pixel_cols, n_rows=None):
+    """The (rows, cols) of elements tiling a band of ``extent``, refused before allocation when too large.
+
+    The counts are estimated in floating point first, so that an element of a micrometre is
+    refused at once, by :func:`core.budget.check_grid`, at
+    :data:`~core.budget.TREAD_BYTES_PER_ELEMENT` per element and
+    :data:`~core.budget.TREAD_BYTES_PER_ROW_PIXEL` per element row and image column.
+
+    Parameters
+    ----------
+    extent : tuple of float
+        (along, across) length of the band: the circumference and the image width [m].
+    element_size : float or tuple of float
+        Requested element size [m], one value or (along, across).
+    pixel_cols : int
+        Columns of the image averaged onto the grid [-].
+    n_rows : int, optional
+        The element rows when already set (a pitch layout's); ``element_size`` then sets the columns.
+
+    Returns
+    -------
+    tuple of int
+        (rows, cols) of the element grid.
+
+    Raises
+    ------
+    TreadexError
+        An element larger than the band, or a grid above the memory budget.
+
+    Examples
+    --------
+    >>> element_grid((0.3, 0.16), 1e-3, pixel_cols=640)
+    (300, 160)
+    >>> element_grid((2.0, 0.16), 1e-6, pixel_cols=640)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    core.errors.TreadexError: element_size: 1e-06 m would need a 2,000,000 × 160,000 element grid over the ...
+    """
+    along, across = (element_size, element_size) if np.ndim(element_size) == 0 else element_size
+    along = _checks.positive_scalar("element size (along)", along, "m")
+    across = _checks.positive_scalar("element size (across)", across, "m")
+    length, width = (_checks.positive_scalar("extent", v, "m") for v in extent)
+    rows = float(n_rows) if n_rows is not None else max(1.0, round(length / along))
+    cols = max(1.0, round(width / across))
+    need = rows * (cols * TREAD_BYTES_PER_ELEMENT + float(pixel_cols) * TREAD_BYTES_PER_ROW_PIXEL)
+    size = f"{along:g} m" if along == across else f"({along:g}, {across:g}) m"
+    check_grid(f"element_size: {size}", (rows, cols), f"element grid over the {length * 1e3:.6g} × "
+               f"{width * 1e3:.6g} mm band", need, "use a larger element")
+    cols = element_count(width, across, "element size (across)")
+    rows = int(n_rows) if n_rows is not None else element_count(length, along, "element size (along)")
+    return rows, cols
 
 
 def axis_weights(n_pixels, n_elements):
@@ -127,11 +187,12 @@ def resample_to_elements(t_pixels, contact, pixel_size, element_size=DEFAULT_ELE
     """
     rows, cols = contact.shape
     dx, dy = pixel_size
-    along, across = (element_size, element_size) if np.ndim(element_size) == 0 else element_size
-    n_cols = element_count(cols * dy, across, "element size (across)")
+    along = element_size if np.ndim(element_size) == 0 else element_size[0]
+    band = rows * dx if row_weights is None else row_weights.shape[0] * float(along)  # a pitch layout's circumference
+    n_rows, n_cols = element_grid((band, cols * dy), element_size, cols,
+                                  None if row_weights is None else row_weights.shape[0])
     col_weights = axis_weights(cols, n_cols)
     if row_weights is None:
-        n_rows = element_count(rows * dx, along, "element size (along)")
         row_weights = axis_weights(rows, n_rows)
         size_along = rows * dx / n_rows
     else:

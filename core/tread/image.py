@@ -1,21 +1,15 @@
-"""Tread images: decoding, contact segmentation, depth maps and physical scale.
+"""Tread images: decoding to grey levels and opacity, and the physical size of a pixel.
 
 Orientation (shared convention): image rows are the rolling (circumferential)
 direction and the top row (row 0) enters the contact patch first when rolling
 forward; image columns are lateral, column 0 at the image left. The band is
 periodic along the rows.
 
-* **Image mode**: bright is the contacting surface. The grey level (RGB is
-  converted with :func:`skimage.color.rgb2gray`: Y = 0.2125 R + 0.7154 G + 0.0721 B,
-  the ITU-R BT.709 luma)
-  is thresholded with Otsu's method or a given level; ``invert`` swaps bright
-  and dark first (ink footprints). Transparent pixels (alpha < 50 %) are groove.
-  Contact specks and groove holes smaller than :data:`CLEANUP_AREA` are removed.
-* **Depth-map mode** (tread scanners, often 16-bit): the grey level is the local
-  rubber height as a fraction of the full tread depth; 1 is the contacting
-  surface, 0 the groove floor, values between are non-contacting ribs of that
-  height ratio. Ratios are quantised to :data:`DEPTH_STEP` (scanner noise), so
-  contact is grey ≥ 1 − DEPTH_STEP/2 unless another contact level is given.
+RGB is converted to grey with :func:`skimage.color.rgb2gray` (Y = 0.2125 R +
+0.7154 G + 0.0721 B, the ITU-R BT.709 luma); integer pixels are scaled by their
+type's full scale to [0, 1]. Transparent pixels (alpha < 50 %) are not opaque, and
+the segmentation makes them groove. What is contact is decided downstream, by
+:mod:`core.tread.segmentation` (thresholds, cleanup, depth maps).
 
 Decoding uses imageio (Pillow plugin for PNG, JPEG, BMP) and tifffile (TIFF).
 The pixel count is read from the file header and checked against
@@ -31,7 +25,7 @@ import numpy as np
 
 from .. import _checks
 from .._warnings import captured
-from ..errors import TreadexError, describe
+from ..errors import TreadexError
 
 #: Largest accepted image, in pixels (6000 × 6000). Checked on the file header
 #: before decoding; Pillow's own bomb limit (89.5 Mpx) is far above it.
@@ -39,14 +33,6 @@ MAX_PIXELS = 36_000_000
 #: Largest decoded image accepted [bytes]: the pixels at 4 channels of 16 bits. Every dimension of
 #: the decoded array counts (TIFF planes, volumes), read from the header before decoding.
 MAX_DECODED_BYTES = MAX_PIXELS * 4 * 2
-#: Contact specks and groove holes with an area at or below this are cleaned away [m²].
-CLEANUP_AREA = 0.25e-6
-#: Height-ratio step to which depth maps are quantised [-].
-DEPTH_STEP = 0.05
-#: Histogram bins for Otsu's threshold.
-OTSU_BINS = 1024
-#: Pixels sampled (evenly strided) for Otsu's histogram on large images.
-OTSU_SAMPLE = 2**20
 #: Alpha (fraction of opaque) below which a pixel is transparent, i.e. groove [-].
 ALPHA_CUTOFF = 0.5
 
@@ -280,160 +266,6 @@ def _unit_range(pixels, source):
     raise TreadexError(f"image: {source} has unsupported pixel type {pixels.dtype}")
 
 
-def otsu_threshold(grey):
-    """Otsu's threshold of a grey image in [0, 1]; 0.5 when it holds a single level.
-
-    Computed on a :data:`OTSU_BINS`-bin histogram (of an evenly strided sample
-    of about :data:`OTSU_SAMPLE` pixels for large images); the threshold is moved to the
-    middle of the empty histogram gap it falls in (where Otsu's criterion is
-    flat), so near-binary images split halfway between their two levels.
-
-    Examples
-    --------
-    >>> otsu_threshold(np.array([[0.0, 0.0, 1.0, 1.0]]))
-    0.5
-    """
-    from skimage.filters import threshold_otsu
-
-    grey = np.asarray(grey, dtype=np.float32)
-    if grey.size == 0:  # e.g. a fully transparent image: nothing to split
-        return 0.5
-    low, high = float(grey.min()), float(grey.max())
-    if high - low < 1e-6:  # uniform (e.g. a slick): nothing to split
-        return 0.5
-    if np.count_nonzero((grey > low) & (grey < high)) == 0:
-        return 0.5 * (low + high)  # two levels only: split halfway
-    # Otsu on a 1024-bin histogram (finer than 8-bit) of at most ~2^20 evenly strided pixels
-    stride = max(1, int(np.sqrt(grey.size / OTSU_SAMPLE)))
-    sample = grey[::stride, ::stride] if grey.ndim == 2 else grey[::stride * stride]
-    counts = np.bincount(np.rint(sample.ravel() * (OTSU_BINS - 1)).astype(np.int32), minlength=OTSU_BINS)
-    centres = np.arange(OTSU_BINS) / (OTSU_BINS - 1)
-    levels = centres[counts > 0]
-    threshold = float(threshold_otsu(hist=(counts[counts > 0], levels)))
-    # Otsu's criterion is flat across an empty gap of the histogram: take its middle
-    above = np.searchsorted(levels, threshold, side="right")
-    if 0 < above < levels.size:
-        threshold = 0.5 * (levels[above - 1] + levels[above])
-    return float(threshold)
-
-
-def cleanup_pixels(area, pixel_area):
-    """Speck/hole size in pixels for an area [m²] and a pixel area [m²] (0 disables cleanup)."""
-    if not (np.isfinite(area) and area >= 0):
-        raise TreadexError(f"cleanup_area: must be a finite number >= 0, got {area!r} m²")
-    return int(np.floor(area / pixel_area))
-
-
-def contact_mask(image, threshold=None, invert=False, cleanup_px=0):
-    """Contacting pixels of a tread image (image mode).
-
-    Parameters
-    ----------
-    image : DecodedImage
-        Decoded image.
-    threshold : float, optional
-        Grey level in [0, 1] above which a pixel is contact; Otsu's when None.
-        With ``invert`` it applies to the inverted grey level.
-    invert : bool
-        Dark is contact (ink footprints).
-    cleanup_px : int
-        Contact specks and groove holes of at most this many pixels are removed
-        (8-connected groove, 4-connected land) [pixels].
-
-    Returns
-    -------
-    mask : numpy.ndarray of bool
-        True on contact.
-    threshold : float
-        Threshold used [-].
-    """
-    grey = 1.0 - image.grey if invert else image.grey
-    if threshold is None:
-        threshold = otsu_threshold(grey[image.opaque] if not image.opaque.all() else grey)
-    else:
-        threshold = _unit_threshold(threshold)
-    mask = grey > threshold
-    if not image.opaque.all():
-        mask &= image.opaque
-    if cleanup_px > 0:
-        mask = remove_small_components(mask, cleanup_px, connectivity=1)  # contact specks
-        mask = ~remove_small_components(~mask, cleanup_px, connectivity=2)  # groove holes
-    return mask, float(threshold)
-
-
-def remove_small_components(mask, max_size, connectivity=1):
-    """``mask`` without its connected components of at most ``max_size`` pixels.
-
-    Same result as :func:`skimage.morphology.remove_small_objects` (``max_size``
-    semantics); component sizes come from one ``np.bincount`` of the labels, and the
-    per-pixel lookup is skipped when nothing is small (the common case).
-
-    Examples
-    --------
-    >>> mask = np.array([[1, 0, 0, 1, 1], [0, 0, 0, 1, 1]], dtype=bool)
-    >>> remove_small_components(mask, 1).astype(int).tolist()
-    [[0, 0, 0, 1, 1], [0, 0, 0, 1, 1]]
-    """
-    from scipy import ndimage
-
-    structure = ndimage.generate_binary_structure(2, connectivity)
-    labels, count = ndimage.label(mask, structure=structure)
-    if count == 0:
-        return mask
-    sizes = np.bincount(labels.ravel(), minlength=count + 1)  # pixels of labels 0..count
-    small = sizes <= max_size
-    small[0] = False
-    if not small.any():
-        return mask
-    return mask & ~small[labels]
-
-
-def _unit_threshold(value, name="threshold"):
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise TreadexError(f"{name}: expected a number in [0, 1], got {describe(value)}") from None
-    if not 0 <= number <= 1:  # also rejects NaN
-        raise TreadexError(f"{name}: must lie in [0, 1], got {number!r}")
-    return number
-
-
-def depth_ratios(image, step=DEPTH_STEP, contact_level=1.0):
-    """Rib-height ratios and contact of a depth-map image.
-
-    Parameters
-    ----------
-    image : DecodedImage
-        Decoded depth map; grey = rubber height / full tread depth.
-    step : float
-        Ratios are rounded to multiples of this [-] (scanner noise).
-    contact_level : float
-        Quantised ratio at or above which a pixel is the contacting surface [-]
-        (default 1: grey ≥ 1 − step/2).
-
-    Returns
-    -------
-    ratios : numpy.ndarray
-        Quantised height ratio in [0, 1] (float32); transparent pixels are 0.
-    contact : numpy.ndarray of bool
-        True on the contacting surface.
-
-    Examples
-    --------
-    >>> image = image_to_grey(np.array([[0, 16384, 49151, 65535]], dtype=np.uint16))
-    >>> ratios, contact = depth_ratios(image)
-    >>> ratios.tolist(), contact.tolist()
-    ([[0.0, 0.25, 0.75, 1.0]], [[False, False, False, True]])
-    """
-    step = _checks.positive_scalar("depth_step", step)
-    contact_level = _unit_threshold(contact_level, "contact_level")
-    ratios = np.where(image.opaque, image.grey, 0).astype(np.float32)
-    ratios = (np.round(ratios / step) * step).clip(0, 1).astype(np.float32)
-    contact = (ratios >= contact_level - 1e-6) & image.opaque
-    ratios[contact] = 1.0
-    return ratios, contact
-
-
 def pixel_size(shape, width=None, length=None, resolution=None):
     """Pixel size (along rows dx, across columns dy) from the image's physical scale.
 
@@ -487,3 +319,17 @@ def _plausible_pixel(name, size, pixels=None):
         raise TreadexError(f"{name}: {given} a {size * 1e3:.3g} mm pixel; a tread image's pixel must lie "
                            f"between {low * 1e3:g} and {high * 1e3:g} mm")
     return size
+
+
+#: Names that moved to :mod:`core.tread.segmentation` (thresholding is not decoding), still importable from here.
+_MOVED_TO_SEGMENTATION = ("CLEANUP_AREA", "DEPTH_STEP", "OTSU_BINS", "OTSU_SAMPLE", "cleanup_pixels", "contact_mask",
+                          "depth_ratios", "otsu_threshold", "remove_small_components")
+
+
+def __getattr__(name):
+    """The moved names, from :mod:`core.tread.segmentation` on first use (no import of it at decode time)."""
+    if name in _MOVED_TO_SEGMENTATION:
+        from . import segmentation
+
+        return getattr(segmentation, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,41 +1,42 @@
 """From a tread image to a :class:`~core.tread.pattern.TreadPattern` (T, IT, regions, pitches).
 
-The stages run in order, each a pure function of its own module:
+The data goes one way, through one pure function of each stage's module:
 
-1. decode (:mod:`core.tread.image`) — grey levels, opacity, pixel limit;
-2. geometry (:mod:`core.tread.geometry`) — invert, deskew, crop to the tread band;
-3. contact (image mode: a segmentation method of :mod:`core.tread.segmentation`, the
-   cleanup of specks, holes and dotted sipes, then the brush strokes of
-   :mod:`core.tread.corrections`; depth-map mode: height ratios);
+1. decode (:mod:`core.tread.image`) — grey levels, opacity, pixel limit, the pixel size;
+2. geometry (:mod:`core.tread.geometry`) — invert, deskew, crop to the tread band
+   (:func:`prepare_image`);
+3. contact (:mod:`core.tread.segmentation`: in image mode a segmentation method, the
+   cleanup of specks, holes and dotted sipes; in depth-map mode the height ratios),
+   then the brush strokes of :mod:`core.tread.corrections` (:func:`find_contact`,
+   :func:`correct_contact`);
 4. groove regions and rib-height ratios → pixel-level T (:mod:`core.tread.regions`,
-   :mod:`core.tread.rib_factor`);
-5. pitch layout around the circumference (:mod:`core.tread.pitch`);
-6. area-average resampling to the element grid (:mod:`core.tread.grid`).
+   :mod:`core.tread.rib_factor`; :func:`describe_grooves`);
+5. pitch layout around the circumference (:mod:`core.tread.pitch`; :func:`lay_out_band`);
+6. area-average resampling to the element grid (:mod:`core.tread.grid`; :func:`to_element_grid`).
+
+Each array whose size comes from the user is estimated against the memory budget
+(:mod:`core.budget`) before it is allocated: the image's analysis
+(:func:`check_pixel_memory`, the deskewed image too), the stretched band and the
+element grid (:func:`core.tread.grid.element_grid`).
 """
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
+from .. import _checks
+from ..budget import TREAD_BYTES_PER_BAND_ROW, TREAD_BYTES_PER_PIXEL, check_grid, check_memory
 from ..errors import TreadexError
-from .pitch import PitchLayout, pitch_row_weights, plan_pitches, source_pitches_from, tire_circumference
-from .rib_factor import rib_factor_law as _law
-from .grid import DEFAULT_ELEMENT_SIZE, IT_THRESHOLD, element_count, resample_to_elements
 from .corrections import apply_strokes, parse_strokes
-from .geometry import auto_crop_box, check_crop, deskew as turn_back, estimate_rotation
-from .image import (
-    CLEANUP_AREA,
-    DEPTH_STEP,
-    MAX_PIXELS,
-    DecodedImage,
-    cleanup_pixels,
-    decode_tread_image,
-    depth_ratios,
-    pixel_size,
-)
+from .geometry import auto_crop_box, check_crop, deskew as turn_back, estimate_rotation, turned_shape
+from .grid import DEFAULT_ELEMENT_SIZE, IT_THRESHOLD, element_grid, resample_to_elements
+from .image import MAX_PIXELS, DecodedImage, decode_tread_image, pixel_size
 from .pattern import TreadPattern
+from .pitch import PitchLayout, pitch_row_weights, plan_pitches, source_pitches_from, tire_circumference
 from .regions import assign_rib_ratios, label_grooves
-from .segmentation import segment
+from .rib_factor import rib_factor_law as _law
+from .segmentation import CLEANUP_AREA, DEPTH_STEP, check_threshold, cleanup_pixels, segment, segment_depth_map
 
 
 @dataclass(frozen=True)
@@ -128,6 +129,11 @@ def prepare_image(image, invert=False, deskew=False, crop="none"):
     Returns
     -------
     PreparedImage
+
+    Raises
+    ------
+    TreadexError
+        An unknown crop mode; a deskewed image above the memory budget (:func:`check_pixel_memory`).
     """
     check_crop(crop)
     grey, opaque = image.grey, image.opaque
@@ -136,6 +142,7 @@ def prepare_image(image, invert=False, deskew=False, crop="none"):
     rotation = 0.0
     if deskew:
         rotation = estimate_rotation(grey)
+        check_pixel_memory(turned_shape(grey.shape, rotation), image.source or "image", "deskewed ")
         grey, opaque = turn_back(grey, opaque, rotation)
     box = None
     if crop == "auto":
@@ -144,6 +151,222 @@ def prepare_image(image, invert=False, deskew=False, crop="none"):
     prepared = DecodedImage(grey=np.ascontiguousarray(grey, dtype=np.float32), opaque=np.ascontiguousarray(opaque),
                             bit_depth=image.bit_depth, source=image.source)
     return PreparedImage(image=prepared, rotation_deg=float(rotation), crop_box=box)
+
+
+def check_pixel_memory(shape, source="image", what=""):
+    """Refuse an image whose analysis would exceed the memory budget, before any of it is allocated.
+
+    The segmentation, the groove regions (their labels, distance transform and widths) and
+    pixel-level T take about :data:`~core.budget.TREAD_BYTES_PER_PIXEL` a pixel at their peak.
+
+    Parameters
+    ----------
+    shape : tuple of int
+        (rows, cols) of the image to analyse [pixels].
+    source : str
+        What the image is, for the message.
+    what : str
+        How it was made, for the message (``"deskewed "``).
+
+    Examples
+    --------
+    >>> check_pixel_memory((4000, 6000)) > 0
+    True
+    >>> check_pixel_memory((60_000, 60_000), "scan.png")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    core.errors.TreadexError: image: scan.png would need a 60,000 × 60,000 pixel analysis (≈ 173 GB), above ...
+    """
+    rows, cols = (float(n) for n in shape)
+    return check_grid(f"image: {source}", (rows, cols), f"{what}pixel analysis", rows * cols * TREAD_BYTES_PER_PIXEL,
+                      "use an image of fewer pixels (it is averaged onto the elements anyway)")
+
+
+def find_contact(image, pixel, *, depth_map=False, method="otsu", threshold=None, invert=False,
+                 cleanup_area=CLEANUP_AREA, source="image"):
+    """The contact of the analysed image: a segmentation method (image mode) or the height ratios (depth map).
+
+    Parameters
+    ----------
+    image : DecodedImage
+        The analysed image (:func:`prepare_image`).
+    pixel : tuple of float
+        (dx, dy) of a pixel [m].
+    depth_map : bool
+        Grey = rubber height / tread depth.
+    method, threshold, invert, cleanup_area, source
+        As in :func:`analyse_tread_image`.
+
+    Returns
+    -------
+    core.tread.segmentation.Segmentation
+        With the depth map's level codes in depth-map mode.
+    """
+    if depth_map:
+        return segment_depth_map(image, threshold)
+    if threshold is not None:
+        threshold = check_threshold(threshold)
+    return segment(image.grey, method, threshold, image.opaque, cleanup_pixels(cleanup_area, pixel[0] * pixel[1]),
+                   pixel_size=pixel, dotted=invert, source=source)
+
+
+def correct_contact(found, pixel, strokes, source="image"):
+    """The segmentation with the brush strokes applied in order, refused when no contact is left.
+
+    Parameters
+    ----------
+    found : core.tread.segmentation.Segmentation
+        From :func:`find_contact`.
+    pixel : tuple of float
+        (dx, dy) of a pixel [m].
+    strokes : tuple of Stroke
+        Parsed brush corrections (:func:`core.tread.corrections.parse_strokes`).
+    source : str
+        What the image is, for messages.
+
+    Returns
+    -------
+    core.tread.segmentation.Segmentation
+        Without the groove labels when a stroke moved the grooves.
+
+    Raises
+    ------
+    TreadexError
+        Strokes on a depth map; an image without any contact.
+    """
+    depth_map = found.level_codes is not None
+    if strokes:
+        if depth_map:
+            raise TreadexError("strokes: brush corrections apply to image mode, not to a depth map")
+        # the strokes moved the grooves: they are labelled again
+        found = dataclasses.replace(found, contact=apply_strokes(found.contact, pixel, strokes), groove_labels=None)
+    if not found.contact.any():
+        what = f"contact level {found.threshold:g}" if depth_map else f"threshold {found.threshold:.4g}"
+        raise TreadexError(f"image: {source} has no contacting area at all ({what})")
+    return found
+
+
+def describe_grooves(found, pixel, annotations=(), law=None):
+    """The groove regions of the contact with their rib-height ratios and T (a depth map's from its levels).
+
+    Parameters
+    ----------
+    found : core.tread.segmentation.Segmentation
+        The corrected contact (:func:`correct_contact`).
+    pixel : tuple of float
+        (dx, dy) of a pixel [m].
+    annotations : sequence of Annotation
+        Rib-height ratios keyed by points.
+    law : RibFactorLaw, optional
+        Law for T of non-contacting ribs.
+
+    Returns
+    -------
+    core.tread.regions.GrooveRegions
+    """
+    codes = found.level_codes
+    regions = label_grooves(found.contact, pixel, level_codes=codes, labels=found.groove_labels)
+    base = None
+    if codes is not None:
+        # the region's level, an exact multiple of the step (float32 ratios round off)
+        base = [round(int(codes[int(r.point_m[0] // pixel[0]), int(r.point_m[1] // pixel[1])]) * DEPTH_STEP, 10)
+                for r in regions.regions]
+    return assign_rib_ratios(regions, annotations, law, base_ratios=base)
+
+
+@dataclass(frozen=True)
+class BandLayout:
+    """The pitches around the band and how the image's rows are stretched onto the element rows.
+
+    Attributes
+    ----------
+    layout : PitchLayout
+        Pitches around the band.
+    row_weights : scipy.sparse matrix or None
+        Image rows → element rows (:func:`core.tread.pitch.pitch_row_weights`); None when
+        the image is the whole band.
+    element_size : tuple of float
+        (along, across) element size to resample to [m]; along tiles the circumference.
+    """
+
+    layout: PitchLayout
+    row_weights: object
+    element_size: tuple
+
+
+def lay_out_band(shape, pixel, element_size, *, image_pitches=None, image_pitch_letters=None, pitch_sequence=None,
+                 pitch_ratios=None, circumference=None, tire_size=None):
+    """The pitch layout around the band, its element rows checked against the memory budget first.
+
+    Parameters
+    ----------
+    shape : tuple of int
+        (rows, cols) of the analysed image [pixels].
+    pixel : tuple of float
+        (dx, dy) of a pixel [m].
+    element_size : tuple of float
+        Requested (along, across) element size [m].
+    image_pitches, image_pitch_letters, pitch_sequence, pitch_ratios, circumference, tire_size
+        As in :func:`analyse_tread_image`.
+
+    Returns
+    -------
+    BandLayout
+    """
+    rows, cols = shape
+    sources = source_pitches_from(image_pitches, image_pitch_letters, rows)
+    circumference = _circumference(circumference, tire_size)
+    if pitch_sequence is None and circumference is None:  # the image is the whole band
+        layout = PitchLayout(sequence="".join(p.letter for p in sources),
+                             lengths_m=tuple((p.stop - p.start) * pixel[0] for p in sources),
+                             circumference_m=rows * pixel[0])
+        return BandLayout(layout=layout, row_weights=None, element_size=element_size)
+    layout = plan_pitches(sources, pixel[0], pitch_sequence, circumference, pitch_ratios)
+    n_rows, _ = element_grid((layout.circumference_m, cols * pixel[1]), element_size, cols)
+    # every pitch around the band places the rows of an image pitch, each an overlap weight or two
+    placed = layout.count * max(p.stop - p.start for p in sources)
+    check_memory(f"band ({layout.circumference_m:.6g} m around, {layout.count:,} pitches)", placed + n_rows,
+                 "stretched image rows", TREAD_BYTES_PER_BAND_ROW)
+    row_weights = pitch_row_weights(layout, sources, rows, n_rows)
+    return BandLayout(layout=layout, row_weights=row_weights,
+                      element_size=(layout.circumference_m / n_rows, element_size[1]))
+
+
+def to_element_grid(t_pixels, contact, pixel, band, it_threshold=IT_THRESHOLD):
+    """T, IT and the element size on the element grid, by area averaging (:mod:`core.tread.grid`).
+
+    Parameters
+    ----------
+    t_pixels : numpy.ndarray or None
+        Pixel-level T; None when T is the contact itself (no regions).
+    contact : numpy.ndarray of bool
+        Pixel-level contact.
+    pixel : tuple of float
+        (dx, dy) of a pixel [m].
+    band : BandLayout
+        From :func:`lay_out_band`.
+    it_threshold : float
+        Contacting fraction at or above which IT = 1 [-].
+
+    Returns
+    -------
+    T, IT, (dx, dy)
+        As :func:`core.tread.grid.resample_to_elements`.
+    """
+    return resample_to_elements(t_pixels, contact, pixel, band.element_size, it_threshold, band.row_weights)
+
+
+def make_pattern(T, IT, element_size, layout, regions=None, name="", source=""):
+    """The :class:`~core.tread.pattern.TreadPattern` of an element grid, its regions and its pitches.
+
+    The pitch lengths are rescaled to sum to the grid's circumference exactly.
+    """
+    dx, dy = element_size
+    return TreadPattern(
+        T=T, IT=IT, dx=dx, dy=dy, name=name, source=source,
+        annotations=tuple(r.to_dict() for r in regions.regions) if regions is not None else (),
+        pitch_lengths=_rescaled(layout.lengths_m, T.shape[0] * dx), pitch_sequence=layout.sequence,
+    )
 
 
 def analyse_tread_image(
@@ -234,74 +457,39 @@ def analyse_tread_image(
     Returns
     -------
     TreadImageResult
+
+    Raises
+    ------
+    TreadexError
+        A bad option; no contact; an image, band or element grid above the memory budget.
     """
     law = _law(rib_factor_law)
     strokes = parse_strokes(strokes)
+    label = source or "image"  # what the messages call it
     prepared = prepare_image(image, invert=invert and not depth_map, deskew=deskew, crop=crop)
     image = prepared.image
-    rows = image.shape[0]
-    px = pixel_size(image.shape, width, length, resolution)
+    pixel = pixel_size(image.shape, width, length, resolution)
     element = _element_size(element_size)
-    contact, codes, used_threshold, used_method, quality, groove_labels = _pixel_contact(
-        image, px, depth_map, method, threshold, invert, cleanup_area, source or "image")
-    if strokes:
-        if depth_map:
-            raise TreadexError("strokes: brush corrections apply to image mode, not to a depth map")
-        contact = apply_strokes(contact, px, strokes)
-        groove_labels = None  # the strokes moved the grooves: label them again
-    if not contact.any():
-        what = f"contact level {used_threshold:g}" if depth_map else f"threshold {used_threshold:.4g}"
-        raise TreadexError(f"image: {source or 'image'} has no contacting area at all ({what})")
-    regions = None
-    if describe_regions or annotations or depth_map:
-        regions = label_grooves(contact, px, level_codes=codes, labels=groove_labels)
-        base = None
-        if depth_map:
-            # the region's level, exact multiple of the step (float32 ratios round off)
-            base = [
-                round(int(codes[int(r.point_m[0] // px[0]), int(r.point_m[1] // px[1])]) * DEPTH_STEP, 10)
-                for r in regions.regions
-            ]
-        regions = assign_rib_ratios(regions, annotations, law, base_ratios=base)
-        t_pixels = regions.pixel_t()
-    else:
-        t_pixels = None  # T is the contact: resampled once
-    sources = source_pitches_from(image_pitches, image_pitch_letters, rows)
-    circumference = _circumference(circumference, tire_size)
-    if pitch_sequence is None and circumference is None:  # the image is the whole band
-        layout = PitchLayout(
-            sequence="".join(p.letter for p in sources),
-            lengths_m=tuple((p.stop - p.start) * px[0] for p in sources),
-            circumference_m=rows * px[0],
-        )
-        row_weights = None
-    else:
-        layout = plan_pitches(sources, px[0], pitch_sequence, circumference, pitch_ratios)
-        n_rows = element_count(layout.circumference_m, element[0], "element size (along)")
-        row_weights = pitch_row_weights(layout, sources, rows, n_rows)
-        element = (layout.circumference_m / n_rows, element[1])
-    T, IT, (dx, dy) = resample_to_elements(t_pixels, contact, px, element, it_threshold, row_weights)
-    pattern = TreadPattern(
-        T=T,
-        IT=IT,
-        dx=dx,
-        dy=dy,
-        name=name,
-        source=source,
-        annotations=tuple(r.to_dict() for r in regions.regions) if regions is not None else (),
-        pitch_lengths=_rescaled(layout.lengths_m, T.shape[0] * dx),
-        pitch_sequence=layout.sequence,
-    )
+    check_pixel_memory(image.shape, label)
+    found = find_contact(image, pixel, depth_map=depth_map, method=method, threshold=threshold, invert=invert,
+                         cleanup_area=cleanup_area, source=label)
+    found = correct_contact(found, pixel, strokes, label)
+    regions = describe_grooves(found, pixel, annotations, law) if describe_regions or annotations or depth_map else None
+    t_pixels = None if regions is None else regions.pixel_t()  # None: T is the contact, resampled once
+    band = lay_out_band(image.shape, pixel, element, image_pitches=image_pitches,
+                        image_pitch_letters=image_pitch_letters, pitch_sequence=pitch_sequence,
+                        pitch_ratios=pitch_ratios, circumference=circumference, tire_size=tire_size)
+    T, IT, size = to_element_grid(t_pixels, found.contact, pixel, band, it_threshold)
     return TreadImageResult(
-        pattern=pattern,
-        contact=contact,
-        pixel_t=contact.astype(np.float32) if t_pixels is None else t_pixels,
-        pixel_size=px,
+        pattern=make_pattern(T, IT, size, band.layout, regions, name=name, source=source),
+        contact=found.contact,
+        pixel_t=found.contact.astype(np.float32) if t_pixels is None else t_pixels,
+        pixel_size=pixel,
         regions=regions,
-        threshold=used_threshold,
-        layout=layout,
-        method=used_method,
-        quality=quality,
+        threshold=found.threshold,
+        layout=band.layout,
+        method=found.method,
+        quality=found.quality,
         rotation_deg=prepared.rotation_deg,
         crop_box=prepared.crop_box,
         grey=np.round(np.clip(image.grey, 0.0, 1.0) * 255).astype(np.uint8),
@@ -334,31 +522,12 @@ def tread_pattern_from_image(path, **options):
     return analyse_tread_file(path, **options).pattern
 
 
-def _pixel_contact(image, px, depth_map, method, threshold, invert, cleanup_area, source):
-    """Contact, depth level codes (or None), the threshold, the method, the quality and the groove labels (or None)."""
-    if depth_map:
-        level = 1.0 if threshold is None else threshold
-        ratios, contact = depth_ratios(image, DEPTH_STEP, level)
-        return contact, np.rint(ratios / DEPTH_STEP).astype(np.uint8), float(level), "depth-map", float("nan"), None
-    if threshold is not None:
-        from .image import _unit_threshold
-
-        threshold = _unit_threshold(threshold)
-    found = segment(image.grey, method, threshold, image.opaque, cleanup_pixels(cleanup_area, px[0] * px[1]),
-                    pixel_size=px, dotted=invert, source=source)
-    return found.contact, None, found.threshold, found.method, found.quality, found.groove_labels
-
-
 def _element_size(element_size):
-    from .. import _checks
-
     size = _checks.positive_scalar("element_size", element_size, "m")
     return size, size
 
 
 def _circumference(circumference, tire_size):
-    from .. import _checks
-
     if circumference is not None and tire_size is not None:
         raise TreadexError("circumference: give the circumference or the tire size, not both")
     if circumference is not None:

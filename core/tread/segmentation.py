@@ -1,8 +1,9 @@
-"""Contact segmentation of tread images: global Otsu, flattened adaptive, ridge-supported, and the choice among them.
+"""Contact segmentation of tread images: global Otsu, flattened adaptive, ridge-supported, the choice among them,
+the cleanup of specks and holes, and the contact of depth maps.
 
-Bright is contact (after ``invert`` for ink prints). Four methods:
+Bright is contact (after ``invert`` for ink prints); transparent pixels are groove. Four methods:
 
-* ``otsu``: one global threshold (:func:`core.tread.image.otsu_threshold`), right for
+* ``otsu``: one global threshold (:func:`otsu_threshold`), right for
   clean CAD exports and even scans.
 * ``local``: the illumination is flattened first, then an adaptive (Sauvola)
   threshold follows the remaining local contrast (blotchy ink, soft shadows).
@@ -12,6 +13,15 @@ Bright is contact (after ``invert`` for ink prints). Four methods:
   spots off every line (dirt, shadows, stray ink) stay contact.
 * ``auto``: all three, keeping the one of highest :func:`segmentation_quality`
   (the simpler one when two are within :data:`QUALITY_TIE`).
+
+**Cleanup.** Contact specks and groove holes of at most :data:`CLEANUP_AREA` are
+removed (:func:`remove_small_components`; 4-connected land, 8-connected groove).
+
+**Depth maps** (tread scanners, often 16-bit, :func:`depth_ratios`): the grey level
+is the local rubber height as a fraction of the full tread depth; 1 is the contacting
+surface, 0 the groove floor, values between are non-contacting ribs of that height
+ratio. Ratios are quantised to :data:`DEPTH_STEP` (scanner noise), so contact is
+grey ≥ 1 − DEPTH_STEP/2 unless another contact level is given.
 
 **Flattening.** The illumination is the smooth surface under the contact: a
 polynomial of degree :data:`ILLUMINATION_DEGREE` in the image coordinates, fitted
@@ -47,9 +57,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import TreadexError
-from .image import otsu_threshold, remove_small_components
+from .. import _checks
+from ..errors import TreadexError, describe
 
+#: Contact specks and groove holes with an area at or below this are cleaned away [m²].
+CLEANUP_AREA = 0.25e-6
+#: Height-ratio step to which depth maps are quantised [-].
+DEPTH_STEP = 0.05
+#: Histogram bins for Otsu's threshold.
+OTSU_BINS = 1024
+#: Pixels sampled (evenly strided) for Otsu's histogram on large images.
+OTSU_SAMPLE = 2**20
 #: Segmentation methods (``auto`` chooses among the other three).
 METHODS = ("auto", "otsu", "local", "ridge")
 #: Quality below which an image holds no groove structure and is refused [-].
@@ -92,6 +110,9 @@ class Segmentation:
         :func:`segmentation_quality` of ``contact`` [-].
     scores : dict
         Quality of every method tried (``auto``: all three) [-].
+    level_codes : numpy.ndarray or None
+        A depth map's quantised height ratio per pixel, in steps of :data:`DEPTH_STEP`
+        (uint8; None in image mode): a groove region holds one level.
     """
 
     contact: np.ndarray
@@ -100,6 +121,191 @@ class Segmentation:
     quality: float
     scores: dict = field(default_factory=dict)
     groove_labels: tuple = field(default=None, repr=False, compare=False)
+    level_codes: np.ndarray = field(default=None, repr=False, compare=False)
+
+
+def otsu_threshold(grey):
+    """Otsu's threshold of a grey image in [0, 1]; 0.5 when it holds a single level.
+
+    Computed on a :data:`OTSU_BINS`-bin histogram (of an evenly strided sample
+    of about :data:`OTSU_SAMPLE` pixels for large images); the threshold is moved to the
+    middle of the empty histogram gap it falls in (where Otsu's criterion is
+    flat), so near-binary images split halfway between their two levels.
+
+    Examples
+    --------
+    >>> otsu_threshold(np.array([[0.0, 0.0, 1.0, 1.0]]))
+    0.5
+    """
+    from skimage.filters import threshold_otsu
+
+    grey = np.asarray(grey, dtype=np.float32)
+    if grey.size == 0:  # e.g. a fully transparent image: nothing to split
+        return 0.5
+    low, high = float(grey.min()), float(grey.max())
+    if high - low < 1e-6:  # uniform (e.g. a slick): nothing to split
+        return 0.5
+    if np.count_nonzero((grey > low) & (grey < high)) == 0:
+        return 0.5 * (low + high)  # two levels only: split halfway
+    # Otsu on a 1024-bin histogram (finer than 8-bit) of at most ~2^20 evenly strided pixels
+    stride = max(1, int(np.sqrt(grey.size / OTSU_SAMPLE)))
+    sample = grey[::stride, ::stride] if grey.ndim == 2 else grey[::stride * stride]
+    counts = np.bincount(np.rint(sample.ravel() * (OTSU_BINS - 1)).astype(np.int32), minlength=OTSU_BINS)
+    centres = np.arange(OTSU_BINS) / (OTSU_BINS - 1)
+    levels = centres[counts > 0]
+    threshold = float(threshold_otsu(hist=(counts[counts > 0], levels)))
+    # Otsu's criterion is flat across an empty gap of the histogram: take its middle
+    above = np.searchsorted(levels, threshold, side="right")
+    if 0 < above < levels.size:
+        threshold = 0.5 * (levels[above - 1] + levels[above])
+    return float(threshold)
+
+
+def cleanup_pixels(area, pixel_area):
+    """Speck/hole size in pixels for an area [m²] and a pixel area [m²] (0 disables cleanup)."""
+    if not (np.isfinite(area) and area >= 0):
+        raise TreadexError(f"cleanup_area: must be a finite number >= 0, got {area!r} m²")
+    return int(np.floor(area / pixel_area))
+
+
+def contact_mask(image, threshold=None, invert=False, cleanup_px=0):
+    """Contacting pixels of a tread image (image mode).
+
+    Parameters
+    ----------
+    image : DecodedImage
+        Decoded image.
+    threshold : float, optional
+        Grey level in [0, 1] above which a pixel is contact; Otsu's when None.
+        With ``invert`` it applies to the inverted grey level.
+    invert : bool
+        Dark is contact (ink footprints).
+    cleanup_px : int
+        Contact specks and groove holes of at most this many pixels are removed
+        (8-connected groove, 4-connected land) [pixels].
+
+    Returns
+    -------
+    mask : numpy.ndarray of bool
+        True on contact.
+    threshold : float
+        Threshold used [-].
+    """
+    grey = 1.0 - image.grey if invert else image.grey
+    if threshold is None:
+        threshold = otsu_threshold(grey[image.opaque] if not image.opaque.all() else grey)
+    else:
+        threshold = check_threshold(threshold)
+    mask = grey > threshold
+    if not image.opaque.all():
+        mask &= image.opaque
+    if cleanup_px > 0:
+        mask = remove_small_components(mask, cleanup_px, connectivity=1)  # contact specks
+        mask = ~remove_small_components(~mask, cleanup_px, connectivity=2)  # groove holes
+    return mask, float(threshold)
+
+
+def remove_small_components(mask, max_size, connectivity=1):
+    """``mask`` without its connected components of at most ``max_size`` pixels.
+
+    Same result as :func:`skimage.morphology.remove_small_objects` (``max_size``
+    semantics); component sizes come from one ``np.bincount`` of the labels, and the
+    per-pixel lookup is skipped when nothing is small (the common case).
+
+    Examples
+    --------
+    >>> mask = np.array([[1, 0, 0, 1, 1], [0, 0, 0, 1, 1]], dtype=bool)
+    >>> remove_small_components(mask, 1).astype(int).tolist()
+    [[0, 0, 0, 1, 1], [0, 0, 0, 1, 1]]
+    """
+    from scipy import ndimage
+
+    structure = ndimage.generate_binary_structure(2, connectivity)
+    labels, count = ndimage.label(mask, structure=structure)
+    if count == 0:
+        return mask
+    sizes = np.bincount(labels.ravel(), minlength=count + 1)  # pixels of labels 0..count
+    small = sizes <= max_size
+    small[0] = False
+    if not small.any():
+        return mask
+    return mask & ~small[labels]
+
+
+def check_threshold(value, name="threshold"):
+    """``value`` as a grey level or height ratio in [0, 1], or TreadexError naming ``name``."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise TreadexError(f"{name}: expected a number in [0, 1], got {describe(value)}") from None
+    if not 0 <= number <= 1:  # also rejects NaN
+        raise TreadexError(f"{name}: must lie in [0, 1], got {number!r}")
+    return number
+
+
+def depth_ratios(image, step=DEPTH_STEP, contact_level=1.0):
+    """Rib-height ratios and contact of a depth-map image.
+
+    Parameters
+    ----------
+    image : DecodedImage
+        Decoded depth map; grey = rubber height / full tread depth.
+    step : float
+        Ratios are rounded to multiples of this [-] (scanner noise).
+    contact_level : float
+        Quantised ratio at or above which a pixel is the contacting surface [-]
+        (default 1: grey ≥ 1 − step/2).
+
+    Returns
+    -------
+    ratios : numpy.ndarray
+        Quantised height ratio in [0, 1] (float32); transparent pixels are 0.
+    contact : numpy.ndarray of bool
+        True on the contacting surface.
+
+    Examples
+    --------
+    >>> from core.tread.image import image_to_grey
+    >>> image = image_to_grey(np.array([[0, 16384, 49151, 65535]], dtype=np.uint16))
+    >>> ratios, contact = depth_ratios(image)
+    >>> ratios.tolist(), contact.tolist()
+    ([[0.0, 0.25, 0.75, 1.0]], [[False, False, False, True]])
+    """
+    step = _checks.positive_scalar("depth_step", step)
+    contact_level = check_threshold(contact_level, "contact_level")
+    ratios = np.where(image.opaque, image.grey, 0).astype(np.float32)
+    ratios = (np.round(ratios / step) * step).clip(0, 1).astype(np.float32)
+    contact = (ratios >= contact_level - 1e-6) & image.opaque
+    ratios[contact] = 1.0
+    return ratios, contact
+
+
+def segment_depth_map(image, contact_level=None):
+    """The contact of a depth map (:func:`depth_ratios`) as a :class:`Segmentation`, with its level codes.
+
+    Parameters
+    ----------
+    image : DecodedImage
+        Decoded depth map; grey = rubber height / full tread depth.
+    contact_level : float, optional
+        Height ratio at or above which a pixel is contact (default 1) [-].
+
+    Returns
+    -------
+    Segmentation
+        Method ``depth-map``, the contact level as its threshold, quality NaN.
+
+    Examples
+    --------
+    >>> from core.tread.image import image_to_grey
+    >>> found = segment_depth_map(image_to_grey(np.array([[0, 16384, 65535]], dtype=np.uint16)))
+    >>> found.contact.tolist(), found.level_codes.tolist()
+    ([[False, False, True]], [[0, 5, 20]])
+    """
+    level = 1.0 if contact_level is None else contact_level
+    ratios, contact = depth_ratios(image, DEPTH_STEP, level)
+    return Segmentation(contact=contact, method="depth-map", threshold=float(level), quality=float("nan"),
+                        level_codes=np.rint(ratios / DEPTH_STEP).astype(np.uint8))
 
 
 def reduction(shape, max_pixels=ANALYSIS_PIXELS):

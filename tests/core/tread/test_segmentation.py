@@ -6,12 +6,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core.errors import TreadexError
-from core.tread.image import image_to_grey, otsu_threshold
+from core.tread.image import image_to_grey
 from core.tread.pipeline import analyse_tread_image
 from core.tread.segmentation import (
     QUALITY_FLOOR,
     block_mean,
     illumination,
+    otsu_threshold,
     segment,
     segmentation_outline,
     segmentation_quality,
