@@ -8,10 +8,13 @@ as its *Save project* button writes it.
 * ``$ treadex …`` lines (a trailing ``\\`` continues a line) run as the command line
   does, in a subprocess. The lines shown under a command, up to a blank line or the
   end of its code block, are its output: each one that does not start with ``...``
-  must be a line of what the command printed (stdout or stderr). A command whose
+  must be a line of what the command printed (stdout or stderr): the same words, and
+  the same numbers to a relative :data:`RTOL` (the CLI prints 4 to 6 significant
+  digits, and the last may move with the CPU and the BLAS). A round-off figure is
+  printed and shown as its bound (``equilibrium error < 1e-12``). A command whose
   first shown line starts with ``treadex …: error:`` is an example of bad input: it
-  must exit with status 2 and print exactly that one line. ``$ treadex serve`` lines
-  are not run (they start a server; the browser tests cover it).
+  must exit with status 2 and print that one line. ``$ treadex serve`` lines are not
+  run (they start a server; the browser tests cover it).
 * A ```` ```python ```` block runs as a script; one whose first line starts with
   ``>>>`` is a doctest, so the values it shows are checked (ELLIPSIS and
   NORMALIZE_WHITESPACE). The blocks of a page share one namespace, as a reader's
@@ -24,6 +27,7 @@ as its *Save project* button writes it.
 import contextlib
 import doctest
 import io
+import math
 import os
 import re
 import shlex
@@ -41,6 +45,10 @@ ROOT = Path(__file__).resolve().parents[1]
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 ERROR = re.compile(r"treadex [\w-]+: error:")
 FENCE = re.compile(r"^(```+|~~~+)\s*([\w+-]*)")
+#: Relative tolerance of a number shown under a command against the one printed.
+RTOL = 1e-3
+#: A number standing alone (not part of a word like ``band_1``, ``summer-4rib`` or a version ``0.1.0``).
+NUMBER = re.compile(r"(?<![\w.])[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?(?![\w.])")
 
 
 @dataclass
@@ -184,10 +192,18 @@ def workspaces(tmp_path_factory):
     return of
 
 
+def same_line(shown, printed):
+    """Whether a printed line is the one shown: the same words, the same numbers to a relative :data:`RTOL`."""
+    words, numbers = NUMBER.split(shown.rstrip()), [float(n) for n in NUMBER.findall(shown)]
+    got_words, got_numbers = NUMBER.split(printed.rstrip()), [float(n) for n in NUMBER.findall(printed)]
+    return words == got_words and all(math.isclose(a, b, rel_tol=RTOL) for a, b in zip(numbers, got_numbers))
+
+
 def unprinted(example, outcome):
     """The lines shown under a command that it did not print (``...`` lines stand for anything)."""
-    printed = {line.rstrip() for line in [*outcome.stdout, *outcome.stderr]}
-    return [line for line in example.shown if not line.lstrip().startswith("...") and line not in printed]
+    printed = [line.rstrip() for line in [*outcome.stdout, *outcome.stderr]]
+    return [line for line in example.shown
+            if not line.lstrip().startswith("...") and not any(same_line(line, p) for p in printed)]
 
 
 @pytest.mark.parametrize("example", [e for e in EXAMPLES if e.kind == "command"], ids=lambda e: e.name)
@@ -197,7 +213,8 @@ def test_command_runs_and_prints_what_the_page_shows(example, workspaces):
     missing = unprinted(example, outcome)
     assert not missing, f"shown but not printed: {missing}\nprinted:\n" + "\n".join([*outcome.stdout, *outcome.stderr])
     if example.status == 2:
-        assert list(outcome.stderr) == example.shown[:1], "bad input gives exactly one line on stderr"
+        assert len(outcome.stderr) == 1 and same_line(example.shown[0], outcome.stderr[0]), \
+            f"bad input gives exactly one line on stderr, the one shown: {outcome.stderr}"
 
 
 @pytest.mark.parametrize("example", [e for e in EXAMPLES if e.kind != "command"], ids=lambda e: e.name)
@@ -222,6 +239,34 @@ def test_the_parser_reads_commands_outputs_and_blocks(tmp_path):
     assert unprinted(found[0], Outcome(0, ["pattern        slick  (library:slick)"])) == []
     assert unprinted(found[0], Outcome(0, ["pattern        slick  (somewhere else)"])) == found[0].shown[:1]
     assert list(links(page)) == [(21, "tread.md#rib-factor-laws")]  # none inside code
+
+
+def test_shown_numbers_are_compared_to_a_tolerance_and_words_exactly():
+    shown = "summer-4rib: 993 steps of 89.96 µs, line 402.988 Hz (6.118 N), band_1 mean 822.2 N"
+    assert same_line(shown, shown)
+    assert same_line(shown, "summer-4rib: 993 steps of 89.96 µs, line 402.988 Hz (6.119 N), band_1 mean 822.3 N")
+    assert not same_line(shown, "summer-4rib: 993 steps of 89.96 µs, line 402.988 Hz (6.2 N), band_1 mean 822.2 N")
+    assert not same_line(shown, "summer-4rib: 993 steps of 89.96 µs, line 402.988 Hz (6.118 N), band_2 mean 822.2 N")
+    assert not same_line(shown, "summer-5rib: 993 steps of 89.96 µs, line 402.988 Hz (6.118 N), band_1 mean 822.2 N")
+    assert not same_line(shown, shown + " more")
+    assert NUMBER.findall(shown) == ["993", "89.96", "402.988", "6.118", "822.2"]
+    bound = "total force 4000 N at every step (max equilibrium error < 1e-12)"
+    assert same_line(bound, bound)
+    assert not same_line(bound, "total force 4000 N at every step (max equilibrium error 5.68e-16)")  # no digits
+    assert NUMBER.findall("treadex 0.1.0, rib_1, 4k, 1e-12, -3.5") == ["1e-12", "-3.5"]
+
+
+#: A relative error or difference at round-off (1e-13 and below) written as digits, not as its bound.
+ROUND_OFF_DIGITS = re.compile(r"(?:error|difference|residual|agree)[^\n]{0,40}?(?<![<\w.])\d(?:\.\d+)?e-(?:1[3-9]|[2-9]\d)")
+
+
+def test_the_pages_show_no_round_off_digits():
+    found = [f"{page.relative_to(ROOT)}:{number}: {line.strip()}"
+             for page in PAGES for number, line in enumerate(page.read_text(encoding="utf-8").splitlines(), 1)
+             if ROUND_OFF_DIGITS.search(line)]
+    assert found == []
+    assert ROUND_OFF_DIGITS.search("(max equilibrium error 3.41e-16)")  # the check finds what it looks for
+    assert not ROUND_OFF_DIGITS.search("(max equilibrium error < 1e-12), agree to a relative 1e-9")
 
 
 def test_every_subcommand_has_an_example():

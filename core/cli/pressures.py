@@ -7,7 +7,7 @@ import numpy as np
 from .. import _checks
 from ..errors import TreadexError
 from ..contact.excitation import solve_excitation
-from ._common import positive, add_json_option, add_units_option, emit_json, read_csv_table, units_of
+from ._common import add_json_option, add_units_option, emit_json, positive, read_csv_table, relative_error_text, units_of
 
 EPILOG = """example (the paper's Table 1):
   treadex pressures patterns/paper_table1.csv --load 75 --area 0.125 --units us
@@ -115,6 +115,6 @@ def run(args):
         out.write(f"{str(element):>8} {p:12.4f} {f:14.5f}\n")
     out.write(
         f"sum(P*A) = {units.from_si('force', result.total_force):.10g} {f_unit} "
-        f"(load {args.load:g} {f_unit}, relative error {result.equilibrium_error:.2e})\n"
+        f"(load {args.load:g} {f_unit}, relative error {relative_error_text(result.equilibrium_error)})\n"
     )
     return 0

@@ -2,7 +2,7 @@
 
 import sys
 
-from ._common import DesignHelpFormatter
+from ._common import DesignHelpFormatter, relative_error_text
 from ._design_args import add_design_options
 from .roll import describe_lines, simulate_args, spectral_lines
 
@@ -54,6 +54,6 @@ def run(args):
     size = Path(args.out).stat().st_size
     print(f"wrote {args.out} ({size / 1e6:.2f} MB, self-contained{'' if not missing else ', missing ' + ', '.join(missing)})")
     print(f"{describe_lines(spectral_lines(run_, units), units.label('force'))}; {run_.kinematics.steps} steps, "
-          f"equilibrium error {run_.result.equilibrium_error:.2e}")
+          f"equilibrium error {relative_error_text(run_.result.equilibrium_error)}")
     print(f"design key {simulation.design.key}")
     return 0

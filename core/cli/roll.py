@@ -6,7 +6,7 @@ import warnings
 
 from ..errors import TreadexError
 from ..units import NEWTON_PER_CUBIC_MILLIMETRE, unit_system
-from ._common import DesignHelpFormatter, add_json_option, emit_json, tty_progress
+from ._common import DesignHelpFormatter, add_json_option, emit_json, relative_error_text, tty_progress
 from ._design_args import add_design_options, design_from_args
 
 EPILOG = """examples:
@@ -194,7 +194,7 @@ def run(args):
     out.write(f"pitch: {roll.tread.pitch_count} pitches, {roll.pitch_frequency:.6g} Hz; {describe_lines(lines, force)}\n")
     out.write(f"tread natural frequency {roll.tread_natural_frequency:.6g} Hz: the method is quasi-static below it\n")
     out.write(f"total force {units.from_si('force', float(result.total_force.mean())):.6g} {force} at every step "
-              f"(max equilibrium error {result.equilibrium_error:.2e}); the excitation is in its distribution:\n")
+              f"(max equilibrium error {relative_error_text(result.equilibrium_error)}); the excitation is in its distribution:\n")
     for name, stats in report["zones"].items():
         out.write(f"  {name:<10} mean {stats['mean']:10.4g} {force}   std {stats['std']:9.4g} {force}\n")
     if roll.texture is not None:

@@ -60,7 +60,7 @@ def test_pressures_table_and_out_file(tmp_path):
     done = treadex("pressures", TABLE1, "--load", 75, "--area", 0.125, "--units", "us", "--out", out_path)
     assert done.returncode == 0, done.stderr
     assert "P_avg = 42.0382 psi" in done.stdout
-    assert "sum(P*A) = 75 lbf" in done.stdout
+    assert "sum(P*A) = 75 lbf (load 75 lbf, relative error < 1e-12)" in done.stdout  # round-off shown as its bound
     written = pd.read_csv(out_path)
     assert list(written.columns) == ["element", "R", "G", "T", "IT", "P [psi]", "force [lbf]"]
     assert written["P [psi]"].iloc[2] == pytest.approx(1.4 * 528 / 12.56 + 30, rel=1e-12)
@@ -171,3 +171,11 @@ def test_extreme_values_exit_2_with_one_line(args, message):
     assert done.returncode == 2, done.stdout
     assert message in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
+
+
+def test_a_relative_error_is_shown_as_its_bound_when_it_is_round_off():
+    from core.cli._common import ROUND_OFF, relative_error_text
+
+    assert relative_error_text(0.0) == relative_error_text(ROUND_OFF * 0.999) == "< 1e-12"
+    assert relative_error_text(ROUND_OFF) == "1.00e-12"  # not below the bound: the digits mean something
+    assert relative_error_text(3e-6, bound=1e-5) == "< 1e-05"

@@ -66,7 +66,7 @@ def test_roll_from_saved_tread_and_csv_histories(tmp_path):
     assert done.returncode == 0, done.stderr
     table = pd.read_csv(tmp_path / "h.csv")
     assert np.ptp(table["p_avg_pa"]) <= 1e-9 * table["p_avg_pa"].max()  # slick on a smooth road
-    assert "the excitation is in its distribution" in done.stdout
+    assert "at every step (max equilibrium error < 1e-12); the excitation is in its distribution" in done.stdout
     assert "no dominant line: the leading zone's force is constant over the run: its spectrum is flat" in done.stdout
 
 
