@@ -236,3 +236,65 @@ def patch_cell(x, y, shape, dx, dy):
     if 0 <= row < n and 0 <= col < m:
         return row, col
     return None
+
+
+class GridCoordinates:
+    """The coordinates of a value on the element grid: its shape, cell centres and extents (a mixin).
+
+    The road surface, the tread pattern, the footprint and a half-space solve are all
+    arrays on a grid of ``dx`` × ``dy`` cells; this is where their coordinates are
+    written once. A class that uses it has ``dx`` and ``dy`` [m] and names the array
+    that spans the grid (``grid_array``) and where its rows count from
+    (``rows_from``): ``"band"`` (a tread band, a road: row centres ``s_i`` from row 0,
+    :func:`band_row_centres`) or ``"patch"`` (the contact patch: row centres ``x_i``
+    forward of the patch centre, row 0 the leading edge, :func:`patch_row_centres`).
+    Columns are centred on the centre line in both (:func:`lateral_centres`).
+
+    Examples
+    --------
+    >>> from dataclasses import dataclass
+    >>> @dataclass(frozen=True)
+    ... class Patch(GridCoordinates):
+    ...     grid_array = "values"
+    ...     rows_from = "patch"
+    ...     values: np.ndarray
+    ...     dx: float
+    ...     dy: float
+    >>> patch = Patch(np.zeros((4, 3)), 1.0, 2.0)
+    >>> patch.shape, patch.x.tolist(), patch.y.tolist(), patch.length, patch.width, patch.element_area
+    ((4, 3), [1.5, 0.5, -0.5, -1.5], [-2.0, 0.0, 2.0], 4.0, 6.0, 2.0)
+    """
+
+    grid_array = None  #: name of the attribute holding an array that spans the grid
+    rows_from = "band"  #: "band" (rows from row 0) or "patch" (rows from the patch centre, row 0 leading)
+
+    @property
+    def shape(self):
+        """(rows, cols) of the element grid."""
+        return getattr(self, self.grid_array).shape[:2]
+
+    @property
+    def x(self):
+        """Row centres along the rows [m]: from row 0 on a band, forward of the centre on a patch (decreasing)."""
+        centres = patch_row_centres if self.rows_from == "patch" else band_row_centres
+        return centres(self.shape[0], self.dx)
+
+    @property
+    def y(self):
+        """Column centres across, from the centre line [m]."""
+        return lateral_centres(self.shape[1], self.dy)
+
+    @property
+    def length(self):
+        """Extent along the rows, rows·dx [m]."""
+        return self.shape[0] * self.dx
+
+    @property
+    def width(self):
+        """Extent across, cols·dy [m]."""
+        return self.shape[1] * self.dy
+
+    @property
+    def element_area(self):
+        """Area of one cell, dx·dy [m²]."""
+        return self.dx * self.dy

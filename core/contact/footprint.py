@@ -48,7 +48,7 @@ import numpy as np
 from .. import _checks
 from ..budget import FOOTPRINT_BYTES_PER_ELEMENT
 from ..errors import TreadexError, describe
-from ..grid import lateral_centres, patch_row_centres
+from ..grid import GridCoordinates, patch_row_centres
 
 LONGITUDINAL_PROFILES = ("uniform", "parabolic", "power", "half-sine", "trapezoid")
 LATERAL_PROFILES = ("flat", "crowned", "saddle")
@@ -65,11 +65,16 @@ _GAUSS_X = np.polynomial.legendre.leggauss(8)
 
 
 @dataclass(frozen=True, eq=False)  # holds arrays: compare fields explicitly
-class Footprint:
+class Footprint(GridCoordinates):
     """A global pressure distribution G on the element grid (row 0 = leading edge).
 
-    Attributes are read-only arrays; everything is SI.
+    Attributes are read-only arrays; everything is SI. Its coordinates (``shape``,
+    ``x`` forward of the patch centre, decreasing, ``y`` lateral, ``length`` and
+    ``width`` of the grid, ``element_area``) are those of :class:`~core.grid.GridCoordinates`.
     """
+
+    grid_array = "G"
+    rows_from = "patch"
 
     G: np.ndarray  #: normalised pressure [-], mean 1 over contact elements, 0 outside
     fraction: np.ndarray  #: share of each element's area inside the contact outline [-]
@@ -92,29 +97,9 @@ class Footprint:
         object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))
 
     @property
-    def shape(self):
-        """(n_rows, n_cols) of the element grid."""
-        return self.G.shape
-
-    @property
-    def element_area(self):
-        """Area of one element dx·dy [m²]."""
-        return self.dx * self.dy
-
-    @property
     def mask(self):
         """Contact elements (fraction > 0) [bool]."""
         return self.fraction > 0
-
-    @property
-    def x(self):
-        """Row centre coordinates, forward from the patch centre [m] (decreasing)."""
-        return patch_row_centres(self.shape[0], self.dx)
-
-    @property
-    def y(self):
-        """Column centre coordinates, lateral from the patch centre [m]."""
-        return lateral_centres(self.shape[1], self.dy)
 
     @property
     def contact_area(self):

@@ -72,6 +72,7 @@ import numpy as np
 
 from .. import _checks
 from ..errors import TreadexError
+from ..grid import GridCoordinates
 
 #: Default Poisson's ratio of the tread rubber (nearly incompressible, filled) [-].
 DEFAULT_POISSON = 0.49
@@ -218,8 +219,15 @@ def element_average(field, sx, sy):
 
 # --------------------------------------------------------------------------- one periodic solve
 @dataclass(frozen=True, eq=False)  # holds arrays
-class HalfspaceContact:
-    """One periodic half-space solve on a contact grid (SI)."""
+class HalfspaceContact(GridCoordinates):
+    """One periodic half-space solve on a contact grid (SI).
+
+    Its coordinates (``shape``, ``x`` from the window's row 0, ``y`` from its centre
+    line, ``length``, ``width``) are those of :class:`~core.grid.GridCoordinates`.
+    """
+
+    grid_array = "pressure"
+    rows_from = "band"
 
     pressure: np.ndarray  #: contact pressure p ≥ 0 on the contact grid [Pa]
     gap: np.ndarray  #: gap between the rubber and the road, 0 in contact [m]

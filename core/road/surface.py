@@ -17,7 +17,7 @@ import numpy as np
 from .. import _checks
 from ..budget import ROAD_BYTES_PER_ELEMENT
 from ..errors import TreadexError, TreadexWarning
-from ..grid import band_row_centres, lateral_centres
+from ..grid import GridCoordinates
 from .texture import mean_profile_depth, texture_statistics
 
 
@@ -30,8 +30,15 @@ class ExtrudedProfileWarning(RoadWarning):
 
 
 @dataclass(frozen=True, eq=False)  # holds arrays: compare fields explicitly
-class RoadSurface:
-    """Road heights on the element grid (row 0 = first road row reached), SI."""
+class RoadSurface(GridCoordinates):
+    """Road heights on the element grid (row 0 = first road row reached), SI.
+
+    Its coordinates (``shape``, ``x`` from the road start, ``y`` from the road axis,
+    ``length``, ``width``) are those of :class:`~core.grid.GridCoordinates`.
+    """
+
+    grid_array = "heights"
+    rows_from = "band"
 
     heights: np.ndarray  #: surface height h[row, col] [m]
     dx: float  #: element length along the road [m]
@@ -48,31 +55,6 @@ class RoadSurface:
         object.__setattr__(self, "dy", _checks.positive_scalar("dy", self.dy, "m"))
         object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))
         object.__setattr__(self, "warnings", tuple(str(w) for w in self.warnings))
-
-    @property
-    def shape(self):
-        """(rows, cols)."""
-        return self.heights.shape
-
-    @property
-    def length(self):
-        """Road length rows·dx [m]."""
-        return self.shape[0] * self.dx
-
-    @property
-    def width(self):
-        """Road width cols·dy [m]."""
-        return self.shape[1] * self.dy
-
-    @property
-    def x(self):
-        """Row centres from the road start [m]."""
-        return band_row_centres(self.shape[0], self.dx)
-
-    @property
-    def y(self):
-        """Column centres from the road axis [m]."""
-        return lateral_centres(self.shape[1], self.dy)
 
     def statistics(self):
         """ISO 13473-1 MPD, ETD and RMS of the longitudinal profiles (see :mod:`core.road.texture`)."""

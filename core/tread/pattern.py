@@ -22,15 +22,19 @@ import numpy as np
 
 from .. import _checks
 from ..errors import TreadexError
-from ..grid import band_row_centres, lateral_centres
+from ..grid import GridCoordinates
 
 #: Format tag stored in ``.npz`` files.
 NPZ_FORMAT = "treadex-tread-pattern-1"
 
 
 @dataclass(frozen=True)
-class TreadPattern:
+class TreadPattern(GridCoordinates):
     """T and IT on the element grid, with element sizes and metadata.
+
+    Its coordinates (``shape``, ``x`` from the band start, ``y`` from the band
+    centre, ``length``, ``width``, ``element_area``) are those of
+    :class:`~core.grid.GridCoordinates`.
 
     Attributes
     ----------
@@ -65,6 +69,9 @@ class TreadPattern:
     pitch_lengths: tuple = ()
     pitch_sequence: str = ""
 
+    grid_array = "T"
+    rows_from = "band"
+
     def __post_init__(self):
         T = _checks.as_finite_array("T", self.T)
         if T.ndim != 2 or T.size == 0:
@@ -90,24 +97,9 @@ class TreadPattern:
         object.__setattr__(self, "pitch_lengths", lengths)
 
     @property
-    def shape(self):
-        """(rows, cols) of the element grid."""
-        return self.T.shape
-
-    @property
     def circumferential_length(self):
-        """Period of the band along the rows, rows·dx [m]."""
-        return self.T.shape[0] * self.dx
-
-    @property
-    def width(self):
-        """Lateral width, cols·dy [m]."""
-        return self.T.shape[1] * self.dy
-
-    @property
-    def element_area(self):
-        """Area of one element, dx·dy [m²]."""
-        return self.dx * self.dy
+        """Period of the band along the rows, rows·dx [m] (its ``length``)."""
+        return self.length
 
     @property
     def contact_ratio(self):
@@ -123,16 +115,6 @@ class TreadPattern:
     def pitch_count(self):
         """Number of pitches around the band (1 when none were laid out)."""
         return max(len(self.pitch_lengths), 1)
-
-    @property
-    def x(self):
-        """Distance of each row centre from the band start (row 0's leading edge) [m]."""
-        return band_row_centres(self.shape[0], self.dx)
-
-    @property
-    def y(self):
-        """Lateral position of each column centre from the band centre [m]."""
-        return lateral_centres(self.shape[1], self.dy)
 
     def to_npz(self, path):
         """Write to a ``.npz`` file (no pickles; metadata as a JSON string)."""
