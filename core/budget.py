@@ -35,6 +35,12 @@ TREAD_BYTES_PER_ELEMENT = 48
 #: Peak bytes per element row and image column of the tread's averaging: the rows are averaged first,
 #: in float32, and the product is copied to float64 before the columns are (:func:`core.grid.area_average`).
 TREAD_BYTES_PER_ROW_PIXEL = 4 + 8
+#: Peak bytes per step and belt mode of a belt response: the modal forces, their spectrum, the
+#: receptance and the displacement (fitted 34 B on summer-4rib, plate, 4 and 8 kHz cutoffs).
+RESPONSE_BYTES_PER_MODAL_SAMPLE = 48
+#: Peak bytes per swept row, patch row and lateral mode of the modal forces of a roll, before their
+#: circumferential projection (fitted 12 B, as above).
+RESPONSE_BYTES_PER_PATCH_SAMPLE = 24
 #: Peak bytes per image row placed around the band by a pitch layout: its overlap weights, their indices
 #: and the sparse matrix built from them (:func:`core.tread.pitch.pitch_row_weights`).
 TREAD_BYTES_PER_BAND_ROW = 160
@@ -69,7 +75,8 @@ def format_bytes(count):
     for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
         if count >= size:
             value = count / size
-            return f"{value:.2g} {unit}" if value < 10 else f"{value:.0f} {unit}" if value < 1e4 else f"{value:.3g} {unit}"
+            shown = f"{value:.2g}" if value < 10 else f"{value:.0f}" if value < 1e4 else f"{value:.3g}"
+            return f"{shown} {unit}"
     return f"{count:.0f} B"
 
 

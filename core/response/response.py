@@ -26,6 +26,7 @@ from functools import cached_property
 import numpy as np
 import scipy.fft
 
+from ..budget import RESPONSE_BYTES_PER_MODAL_SAMPLE, RESPONSE_BYTES_PER_PATCH_SAMPLE, check_memory
 from ..errors import TreadexError
 from ..grid import patch_coordinates
 from ..spectra import NOMINAL_THIRD_OCTAVE_CENTRES, amplitude_spectrum, third_octave_edges, third_octave_levels
@@ -261,6 +262,8 @@ def belt_response(result, belt, mode_cutoff, upper_frequency, lateral=0.0, radia
     caps = {k: v for k, v in (("max_circumferential_order", max_circumferential_order),
                               ("max_lateral_order", max_lateral_order)) if v is not None}
     modes = belt_modes(belt, mode_cutoff, **caps)
+    steps, patch_rows = result.kinematics.steps, result.setup.G.shape[0]
+    _check_modal_memory(mode_cutoff, modes, steps, (steps + patch_rows) * patch_rows * RESPONSE_BYTES_PER_PATCH_SAMPLE)
     forces = rolled_modal_forces(result, modes)
     spin = result.kinematics.speed / belt.radius if rotation else 0.0
     return modal_response(forces, result.kinematics.time_step, modes, patch_points(result, lateral),
@@ -293,5 +296,16 @@ def field_response(forces, time_step, x, y, belt, points, mode_cutoff, upper_fre
     BeltResponse
     """
     modes = belt_modes(belt, mode_cutoff)
+    _check_modal_memory(mode_cutoff, modes, np.shape(forces)[0])
     return modal_response(field_modal_forces(forces, x, y, modes), time_step, modes, points, upper_frequency,
                           radiation, rotation_speed)
+
+
+def _check_modal_memory(mode_cutoff, modes, steps, patch_bytes_per_lateral_mode=0.0):
+    """Refuse a response whose steps × modes exceed the memory budget before its modal forces are built."""
+    lateral, circumferential = len(modes.lateral_orders), len(modes.circumferential_orders)
+    samples = float(steps) * lateral * circumferential
+    extra = float(patch_bytes_per_lateral_mode) * lateral  # the roll's patch rows before their projection
+    check_memory(f"belt.mode_cutoff: {mode_cutoff:g} Hz keeps {lateral:,} lateral × {circumferential:,} "
+                 f"circumferential modes over {steps:,} steps", samples + extra / RESPONSE_BYTES_PER_MODAL_SAMPLE,
+                 "modal samples", RESPONSE_BYTES_PER_MODAL_SAMPLE)

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import _checks
+from ..budget import ROAD_BYTES_PER_ELEMENT
 from ..errors import TreadexError
 from ..grid import resample
 from .surface import ExtrudedProfileWarning, RoadSurface, check_length
@@ -223,6 +224,7 @@ def road_from_grid(heights, dx, dy, element_size, element_width=None, length=Non
     check_length(data_length, length)
     if width > data_width * (1 + 1e-9):
         raise TreadexError(f"road: the data is {data_width * 1e3:g} mm wide, narrower than the {width * 1e3:g} mm needed")
+    _checks.grid_size("road", length / ex, width / ey, ROAD_BYTES_PER_ELEMENT)  # before the resampling allocates
     rows = int(math.floor(length / ex + 1e-9))
     cols = int(math.floor(width / ey + 1e-9))
     if rows < 1 or cols < 1:

@@ -139,7 +139,10 @@ def decoded_layout(path):
 
 
 def check_decoded_size(path, max_bytes=None):
-    """Raise unless the image at ``path`` decodes to at most ``max_bytes`` (:data:`MAX_DECODED_BYTES`); return its (rows, cols)."""
+    """Raise unless the image at ``path`` decodes to at most ``max_bytes`` (:data:`MAX_DECODED_BYTES`).
+
+    Returns its (rows, cols).
+    """
     max_bytes = MAX_DECODED_BYTES if max_bytes is None else max_bytes
     plane, size, shape = decoded_layout(path)
     if size > max_bytes:
@@ -261,7 +264,8 @@ def _unit_range(pixels, source):
             raise TreadexError(f"image: {source} holds {bad:,} of {values.size:,} pixels that are not numbers "
                                "(NaN or infinite); a float image's grey levels must lie in [0, 1]")
         if values.size and (values.min() < 0 or values.max() > 1):
-            raise TreadexError(f"image: {source} holds floats outside [0, 1] (range {values.min():g}..{values.max():g})")
+            raise TreadexError(f"image: {source} holds floats outside [0, 1] "
+                               f"(range {values.min():g}..{values.max():g})")
         return values, 32
     raise TreadexError(f"image: {source} has unsupported pixel type {pixels.dtype}")
 

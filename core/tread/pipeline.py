@@ -29,7 +29,8 @@ from .. import _checks
 from ..budget import TREAD_BYTES_PER_BAND_ROW, TREAD_BYTES_PER_PIXEL, check_grid, check_memory
 from ..errors import TreadexError
 from .corrections import apply_strokes, parse_strokes
-from .geometry import auto_crop_box, check_crop, deskew as turn_back, estimate_rotation, turned_shape
+from .geometry import auto_crop_box, check_crop, estimate_rotation, turned_shape
+from .geometry import deskew as turn_back
 from .grid import DEFAULT_ELEMENT_SIZE, IT_THRESHOLD, element_grid, resample_to_elements
 from .image import MAX_PIXELS, DecodedImage, decode_tread_image, pixel_size
 from .pattern import TreadPattern
@@ -296,7 +297,7 @@ class BandLayout:
 
 def lay_out_band(shape, pixel, element_size, *, image_pitches=None, image_pitch_letters=None, pitch_sequence=None,
                  pitch_ratios=None, circumference=None, tire_size=None):
-    """The pitch layout around the band, its element rows checked against the memory budget first.
+    """The pitch layout around the band, its element grid and stretched rows checked against the memory budget.
 
     Parameters
     ----------
@@ -320,6 +321,7 @@ def lay_out_band(shape, pixel, element_size, *, image_pitches=None, image_pitch_
         layout = PitchLayout(sequence="".join(p.letter for p in sources),
                              lengths_m=tuple((p.stop - p.start) * pixel[0] for p in sources),
                              circumference_m=rows * pixel[0])
+        element_grid((rows * pixel[0], cols * pixel[1]), element_size, cols)
         return BandLayout(layout=layout, row_weights=None, element_size=element_size)
     layout = plan_pitches(sources, pixel[0], pitch_sequence, circumference, pitch_ratios)
     n_rows, _ = element_grid((layout.circumference_m, cols * pixel[1]), element_size, cols)
@@ -471,14 +473,15 @@ def analyse_tread_image(
     pixel = pixel_size(image.shape, width, length, resolution)
     element = _element_size(element_size)
     check_pixel_memory(image.shape, label)
+    # the band and its element grid first: a grid too large is refused before the segmentation runs
+    band = lay_out_band(image.shape, pixel, element, image_pitches=image_pitches,
+                        image_pitch_letters=image_pitch_letters, pitch_sequence=pitch_sequence,
+                        pitch_ratios=pitch_ratios, circumference=circumference, tire_size=tire_size)
     found = find_contact(image, pixel, depth_map=depth_map, method=method, threshold=threshold, invert=invert,
                          cleanup_area=cleanup_area, source=label)
     found = correct_contact(found, pixel, strokes, label)
     regions = describe_grooves(found, pixel, annotations, law) if describe_regions or annotations or depth_map else None
     t_pixels = None if regions is None else regions.pixel_t()  # None: T is the contact, resampled once
-    band = lay_out_band(image.shape, pixel, element, image_pitches=image_pitches,
-                        image_pitch_letters=image_pitch_letters, pitch_sequence=pitch_sequence,
-                        pitch_ratios=pitch_ratios, circumference=circumference, tire_size=tire_size)
     T, IT, size = to_element_grid(t_pixels, found.contact, pixel, band, it_threshold)
     return TreadImageResult(
         pattern=make_pattern(T, IT, size, band.layout, regions, name=name, source=source),

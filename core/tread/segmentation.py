@@ -338,7 +338,8 @@ def block_mean(values, k):
     if rows % k or cols % k:
         values = np.pad(values, ((0, -rows % k), (0, -cols % k)), mode="edge")
     # a mask is counted in whole numbers (no float copy of the image), grey levels in float32
-    total = np.zeros((values.shape[0] // k, values.shape[1] // k), dtype=np.uint16 if values.dtype == bool else np.float32)
+    counted = np.uint16 if values.dtype == bool else np.float32
+    total = np.zeros((values.shape[0] // k, values.shape[1] // k), dtype=counted)
     for i in range(k):  # k² strided views: no copy of the image
         for j in range(k):
             total += values[i::k, j::k]
@@ -510,7 +511,8 @@ def _ridge_support(flat_small, pixel, k):
 
     k_ridge = reduction(flat_small.shape, RIDGE_PIXELS)
     coarse = block_mean(flat_small, k_ridge)
-    widest = RIDGE_WIDTH / (pixel * k * k_ridge)
+    # a groove line wider than the copy is none it can hold (and would only make the filter's kernels slow)
+    widest = min(RIDGE_WIDTH / (pixel * k * k_ridge), float(min(coarse.shape)))
     sigmas = np.unique(np.round(np.geomspace(1.0, max(1.0, widest / 4), 3), 2))
     response = sato(coarse, sigmas=sigmas, black_ridges=True, mode="reflect")
     if not response.max() > 0:

@@ -121,7 +121,8 @@ class TestBadFiles:
             decode_tread_image(tmp_path / "t.png")
 
     def test_truncated_png(self, tmp_path):
-        data = (write(tmp_path / "ok.png", np.random.default_rng(1).integers(0, 255, (64, 64), dtype=np.uint8))).read_bytes()
+        noise = np.random.default_rng(1).integers(0, 255, (64, 64), dtype=np.uint8)
+        data = write(tmp_path / "ok.png", noise).read_bytes()
         (tmp_path / "cut.png").write_bytes(data[: len(data) // 2])
         with pytest.raises(TreadexError, match="cannot decode|cannot read"):
             decode_tread_image(tmp_path / "cut.png")

@@ -1,4 +1,4 @@
-"""Thresholds, the cleanup of specks and holes, and depth maps (core.tread.segmentation), on images built to a known truth."""
+"""Thresholds, the cleanup of specks and holes, and depth maps (core.tread.segmentation), on images of known truth."""
 
 import numpy as np
 import pytest
