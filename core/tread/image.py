@@ -312,8 +312,15 @@ def pixel_size(shape, width=None, length=None, resolution=None):
     return dx, dy
 
 
-#: Smallest and largest pixel of a tread image [m]: a microscope's and a thumbnail's.
+#: Smallest and largest pixel of a tread image [m]: a microscope's and a thumbnail's (the hard limit).
 PIXEL_RANGE = (1e-6, 0.05)
+#: Plausible pixels per metre of a tread image [1/m]: from 0.2 px/mm (a 5 mm pixel, the coarsest that
+#: still draws an 8 mm groove) to 100 px/mm (a 10 µm pixel, a 2540 dpi scan; finer shows the rubber's grain).
+MIN_RESOLUTION, MAX_RESOLUTION = 200.0, 1e5
+#: Plausible lateral width of a tread image [m]: a 10 mm strip of one rib to a 1 m wide earthmover tread.
+MIN_IMAGE_WIDTH, MAX_IMAGE_WIDTH = 10e-3, 1.0
+#: Plausible circumferential length of a tread image [m]: a 5 mm strip to a whole 15 m band.
+MIN_IMAGE_LENGTH, MAX_IMAGE_LENGTH = 5e-3, 15.0
 
 
 def _plausible_pixel(name, size, pixels=None):

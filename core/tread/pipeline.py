@@ -530,6 +530,11 @@ def _element_size(element_size):
     return size, size
 
 
+#: Plausible circumference of a tread band [m]: a 0.3 m castor wheel to a 15 m band (the largest mining
+#: tires are 4 m across, 12.6 m around).
+MIN_CIRCUMFERENCE, MAX_CIRCUMFERENCE = 0.3, 15.0
+
+
 def _circumference(circumference, tire_size):
     if circumference is not None and tire_size is not None:
         raise TreadexError("circumference: give the circumference or the tire size, not both")

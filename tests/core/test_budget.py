@@ -56,3 +56,56 @@ def test_an_fe_analysis_too_large_is_refused_before_its_mesh_is_built(run, messa
             rib_analysis(TreadSection(tread_height=0.9))  # a 0.9 m "tread" at the default mesh
         else:
             tread_frf(TreadSection(), steps=100_000_000)
+
+
+# --------------------------------------------------------------------------- the tread stage's grids
+def test_a_grid_refusal_names_the_input_the_grid_the_estimate_and_what_to_change(monkeypatch):
+    from core.budget import check_grid
+
+    monkeypatch.setenv("TREADEX_MEMORY_MB", "1")
+    assert check_grid("x", (10, 10), "element grid", 2**20, "use less") == 2**20
+    with pytest.raises(TreadexError) as refused:
+        check_grid("element_size: 1e-06 m", (1000, 2000), "element grid", 1.5e6, "use a larger element")
+    assert str(refused.value) == ("element_size: 1e-06 m would need a 1,000 × 2,000 element grid (≈ 1.5 MB), "
+                                  "above the 1 MB budget (TREADEX_MEMORY_MB); use a larger element")
+    with pytest.raises(TreadexError, match="would need"):
+        check_grid("nan", (1, 1), "grid", float("nan"), "")
+
+
+def test_an_element_grid_inside_every_plausible_range_but_too_large_in_total_is_refused_by_the_budget(monkeypatch):
+    from core.tread.grid import MAX_ELEMENT_SIZE, MIN_ELEMENT_SIZE, element_grid
+    from core.tread.image import MAX_IMAGE_WIDTH
+    from core.tread.pipeline import MAX_CIRCUMFERENCE
+
+    monkeypatch.delenv("TREADEX_MEMORY_MB", raising=False)
+    # the finest plausible element over the largest plausible band: 300,000 x 20,000 elements
+    with pytest.raises(TreadexError, match=r"^element_size: 5e-05 m would need a 300,000 × 20,000 element grid over "
+                                           r"the 15000 × 1000 mm band \(≈ 310 GB\), above the 2.1 GB budget"):
+        element_grid((MAX_CIRCUMFERENCE, MAX_IMAGE_WIDTH), MIN_ELEMENT_SIZE, pixel_cols=6000)
+    # a car's band at the finest element too (summer-4rib: 1985 mm x 160 mm)
+    with pytest.raises(TreadexError, match=r"39,703 × 3,200 element grid .* \(≈ 6.4 GB\)"):
+        element_grid((1.98517, 0.16), MIN_ELEMENT_SIZE, pixel_cols=640)
+    assert element_grid((MAX_CIRCUMFERENCE, MAX_IMAGE_WIDTH), MAX_ELEMENT_SIZE, pixel_cols=6000) == (750, 50)
+
+
+def test_the_tread_pipeline_refuses_an_image_band_or_deskew_beyond_the_budget_before_segmenting(monkeypatch):
+    import numpy as np
+    from skimage.transform import rotate
+
+    from core.tread.image import image_to_grey
+    from core.tread.pipeline import analyse_tread_image, check_pixel_memory, prepare_image
+
+    bars = np.tile(np.repeat([1.0, 0.0, 1.0, 1.0], 25), (1000, 10))  # 1000 x 1000 px of ribs and grooves
+    monkeypatch.setenv("TREADEX_MEMORY_MB", "40")  # 41.9 MB: the 48 MB analysis of a megapixel is too much
+    with pytest.raises(TreadexError, match=r"^image: bars would need a 1,000 × 1,000 pixel analysis \(≈ 48 MB\)"):
+        analyse_tread_image(image_to_grey(bars), width=0.1, source="bars")
+    monkeypatch.setenv("TREADEX_MEMORY_MB", "50")  # 52.4 MB: the megapixel passes, turned by 5° it grows by 17 %
+    assert check_pixel_memory(bars.shape) == 48e6
+    turned = image_to_grey(rotate(bars, 5.0, order=1, mode="edge"))
+    with pytest.raises(TreadexError, match=r"^image: image would need a 1,08\d × 1,08\d deskewed pixel analysis"):
+        prepare_image(turned, deskew=True)
+    # a 30 mm image of 3000 rows laid around a 15 m band: 500 pitches place 1.5 million image rows
+    monkeypatch.setenv("TREADEX_MEMORY_MB", "100")
+    with pytest.raises(TreadexError, match=r"^band \(15 m around, 500 pitches\): 1,500,750 stretched image rows need"):
+        analyse_tread_image(image_to_grey(np.tile(bars[:1, :300], (3000, 1))), width=30e-3, length=30e-3,
+                            element_size=20e-3, circumference=15.0)
