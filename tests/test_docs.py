@@ -86,7 +86,8 @@ def examples_of(path):
             if language == "python":
                 text = "\n".join(block) + "\n"
                 first = next((b for b in block if b.strip()), "")
-                found.append(Example(path, block_start, "doctest" if first.lstrip().startswith(">>>") else "python", text))
+                kind = "doctest" if first.lstrip().startswith(">>>") else "python"
+                found.append(Example(path, block_start, kind, text))
             fence = None
             i += 1
             continue
@@ -226,7 +227,8 @@ def test_python_block_runs(example, workspaces):
 def test_the_parser_reads_commands_outputs_and_blocks(tmp_path):
     page = tmp_path / "page.md"
     page.write_text("\n".join([
-        "```console", "$ treadex tread slick \\", "      --element-mm 2", "pattern        slick  (library:slick)", "...",
+        "```console", "$ treadex tread slick \\", "      --element-mm 2", "pattern        slick  (library:slick)",
+        "...",
         "$ treadex tread nosuch", "treadex tread: error: SOURCE: 'nosuch' ...", "$ treadex serve --no-show", "```",
         "```python", ">>> 1 + 1", "2", "```", "", "```python", "x = [1](2)", "```", "",
         "    S_W[U](k) in indented code", "", "See [the tread](tread.md#rib-factor-laws), not `[code](x.md)`.",
@@ -257,7 +259,8 @@ def test_shown_numbers_are_compared_to_a_tolerance_and_words_exactly():
 
 
 #: A relative error or difference at round-off (1e-13 and below) written as digits, not as its bound.
-ROUND_OFF_DIGITS = re.compile(r"(?:error|difference|residual|agree)[^\n]{0,40}?(?<![<\w.])\d(?:\.\d+)?e-(?:1[3-9]|[2-9]\d)")
+ROUND_OFF_DIGITS = re.compile(
+    r"(?:error|difference|residual|agree)[^\n]{0,40}?(?<![<\w.])\d(?:\.\d+)?e-(?:1[3-9]|[2-9]\d)")
 
 
 def test_the_pages_show_no_round_off_digits():

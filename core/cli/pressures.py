@@ -5,9 +5,17 @@ import sys
 import numpy as np
 
 from .. import _checks
-from ..errors import TreadexError
 from ..contact.excitation import solve_excitation
-from ._common import add_json_option, add_units_option, emit_json, positive, read_csv_table, relative_error_text, units_of
+from ..errors import TreadexError
+from ._common import (
+    add_json_option,
+    add_units_option,
+    emit_json,
+    positive,
+    read_csv_table,
+    relative_error_text,
+    units_of,
+)
 
 EPILOG = """example (the paper's Table 1):
   treadex pressures patterns/paper_table1.csv --load 75 --area 0.125 --units us

@@ -39,7 +39,6 @@ def run(args):
     from pathlib import Path
 
     from ..units import unit_system
-
     from ._design_args import load_project
 
     baseline = load_project(args.compare_with, "--compare-with") if args.compare_with else None
@@ -52,7 +51,8 @@ def run(args):
     sys.stderr.flush()
     run_, units = simulation.run, unit_system(simulation.design.units)
     size = Path(args.out).stat().st_size
-    print(f"wrote {args.out} ({size / 1e6:.2f} MB, self-contained{'' if not missing else ', missing ' + ', '.join(missing)})")
+    absent = "" if not missing else ", missing " + ", ".join(missing)
+    print(f"wrote {args.out} ({size / 1e6:.2f} MB, self-contained{absent})")
     print(f"{describe_lines(spectral_lines(run_, units), units.label('force'))}; {run_.kinematics.steps} steps, "
           f"equilibrium error {relative_error_text(run_.result.equilibrium_error)}")
     print(f"design key {simulation.design.key}")

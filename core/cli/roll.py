@@ -37,8 +37,10 @@ def register(subparsers):
     add_design_options(parser)
     out = parser.add_argument_group("output")
     out.add_argument("--out", metavar="result.nc", help="write the histories: .nc (NetCDF) or .csv")
-    out.add_argument("--force-field", metavar="FIELD.nc", help="write the force field (t, x, y): .nc, .csv (long) or .npz")
-    out.add_argument("--window-ms", metavar="START,STOP", help="time window of --force-field [ms] (default the first 10 steps)")
+    out.add_argument("--force-field", metavar="FIELD.nc",
+                     help="write the force field (t, x, y): .nc, .csv (long) or .npz")
+    out.add_argument("--window-ms", metavar="START,STOP",
+                     help="time window of --force-field [ms] (default the first 10 steps)")
     add_json_option(out)
     parser.set_defaults(run=run)
 
@@ -123,7 +125,8 @@ def describe_lines(lines, force_unit):
     if lines["pitch_tone_frequency_hz"] is None:
         tone = f"no pitch tone: {lines['pitch_tone_reason']}"
     else:
-        tone = f"pitch tone {lines['pitch_tone_frequency_hz']:.6g} Hz ({lines['pitch_tone_amplitude']:.4g} {force_unit})"
+        tone = (f"pitch tone {lines['pitch_tone_frequency_hz']:.6g} Hz "
+                f"({lines['pitch_tone_amplitude']:.4g} {force_unit})")
     return f"{dominant}; {tone}"
 
 
@@ -190,11 +193,14 @@ def run(args):
     out.write(f"{roll.tread.name}: {kin.steps} steps of {kin.time_step * 1e6:.4g} µs at {speed} "
               f"({kin.distance:.4g} m, {kin.duration * 1e3:.4g} ms), patch {roll.footprint.shape[0]} x "
               f"{roll.footprint.shape[1]} elements\n")
-    out.write(f"Nyquist {kin.nyquist:.6g} Hz, resolution {kin.frequency_resolution:.4g} Hz, rotation {kin.rotation_frequency:.4g} Hz\n")
-    out.write(f"pitch: {roll.tread.pitch_count} pitches, {roll.pitch_frequency:.6g} Hz; {describe_lines(lines, force)}\n")
+    out.write(f"Nyquist {kin.nyquist:.6g} Hz, resolution {kin.frequency_resolution:.4g} Hz, "
+              f"rotation {kin.rotation_frequency:.4g} Hz\n")
+    out.write(f"pitch: {roll.tread.pitch_count} pitches, {roll.pitch_frequency:.6g} Hz; "
+              f"{describe_lines(lines, force)}\n")
     out.write(f"tread natural frequency {roll.tread_natural_frequency:.6g} Hz: the method is quasi-static below it\n")
     out.write(f"total force {units.from_si('force', float(result.total_force.mean())):.6g} {force} at every step "
-              f"(max equilibrium error {relative_error_text(result.equilibrium_error)}); the excitation is in its distribution:\n")
+              f"(max equilibrium error {relative_error_text(result.equilibrium_error)}); "
+              "the excitation is in its distribution:\n")
     for name, stats in report["zones"].items():
         out.write(f"  {name:<10} mean {stats['mean']:10.4g} {force}   std {stats['std']:9.4g} {force}\n")
     if roll.texture is not None:

@@ -28,7 +28,8 @@ def register(subparsers):
 
 def _options(parser):
     parser.add_argument("--steps", type=int, default=128, help="time steps N (default 128; any count >= 8)")
-    parser.add_argument("--fmax", type=positive, default=UPPER_FREQUENCY, help="upper frequency [Hz] (default %(default)g)")
+    parser.add_argument("--fmax", type=positive, default=UPPER_FREQUENCY,
+                        help="upper frequency [Hz] (default %(default)g)")
     parser.add_argument("--time-step-ms", type=positive, help="time step [ms] (default Eq. 3)")
 
 

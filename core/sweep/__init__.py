@@ -8,13 +8,14 @@ gives an xarray Dataset with the axes as dimensions. :func:`compare` sets two de
 side by side; :func:`campbell` reads the excitation against speed and frequency.
 """
 
+from .axes import Axis, make_axis, parse_axis, parse_values, resolve_path
 from .campbell_diagram import Campbell, campbell, speed_axis
 from .comparison import changed_fields, compare
-from .axes import Axis, make_axis, parse_axis, parse_values, resolve_path
 from .dataset import base_design, read_dataset, write_dataset
 from .metrics import SCALARS
 from .plan import SweepPlan, make_plan
 from .run import run_sweep
 
-__all__ = ["Axis", "Campbell", "SCALARS", "campbell", "changed_fields", "compare", "speed_axis", "SweepPlan", "base_design", "make_axis", "make_plan", "parse_axis", "parse_values",
-           "read_dataset", "resolve_path", "run_sweep", "write_dataset"]
+__all__ = ["Axis", "Campbell", "SCALARS", "SweepPlan", "base_design", "campbell", "changed_fields", "compare",
+           "make_axis", "make_plan", "parse_axis", "parse_values", "read_dataset", "resolve_path", "run_sweep",
+           "speed_axis", "write_dataset"]

@@ -34,7 +34,8 @@ def test_core_imports_no_ui_library():
 
 
 def test_command_line_starts_without_heavy_imports():
-    code = "import sys; from core.cli import build_parser; build_parser(); print(sorted(m for m in ('skimage', 'skfem', 'scipy.signal') if m in sys.modules))"
+    code = ("import sys; from core.cli import build_parser; build_parser(); "
+            "print(sorted(m for m in ('skimage', 'skfem', 'scipy.signal') if m in sys.modules))")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "[]"

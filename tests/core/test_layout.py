@@ -18,7 +18,8 @@ CORE = Path(core.__file__).resolve().parent
 UI_FACES = {"core.cli.serve", "core.cli.report"}
 UI_PACKAGES = {"dashboard", "panel", "holoviews", "bokeh", "param"}
 #: The pipeline's stages, each a subpackage that names its API.
-SUBPACKAGES = ("core.tread", "core.contact", "core.road", "core.rolling", "core.mechanics", "core.response", "core.sweep")
+SUBPACKAGES = ("core.tread", "core.contact", "core.road", "core.rolling", "core.mechanics", "core.response",
+               "core.sweep")
 
 
 def module_files():

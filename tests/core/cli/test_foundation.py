@@ -159,10 +159,14 @@ def test_bad_tables_exit_2_with_one_line(tmp_path, csv, message):
 @pytest.mark.parametrize(
     "args, message",
     [
-        (["wave-speed", "--modulus", "520", "--density", "1e-320", "--units", "us"], "gives an infinite wave speed"),
-        (["wave-speed", "--modulus", "520", "--density", "1", "--tread-height", "1e-320"], "infinite natural frequencies"),
-        (["wave-speed", "--modulus", "1e308", "--weight-density", "1e-308", "--units", "us"], "modulus: must be finite"),
-        (["footprint", "--length-mm", "150", "--width-mm", "160", "--element-mm", "1e-4"], "elements need ≈ 384 TB (budget"),
+        (["wave-speed", "--modulus", "520", "--density", "1e-320", "--units", "us"],
+         "gives an infinite wave speed"),
+        (["wave-speed", "--modulus", "520", "--density", "1", "--tread-height", "1e-320"],
+         "infinite natural frequencies"),
+        (["wave-speed", "--modulus", "1e308", "--weight-density", "1e-308", "--units", "us"],
+         "modulus: must be finite"),
+        (["footprint", "--length-mm", "150", "--width-mm", "160", "--element-mm", "1e-4"],
+         "elements need ≈ 384 TB (budget"),
         (["road", "--kind", "random", "--length-m", "1e9"], "road: "),
     ],
 )

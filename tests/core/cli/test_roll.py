@@ -15,7 +15,8 @@ BASE = ["roll", "summer-4rib", "--element-mm", "2", "--load-n", "4000", "--speed
 
 
 def treadex(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "core", *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=300)
+    return subprocess.run([sys.executable, "-m", "core", *map(str, args)], capture_output=True, text=True, cwd=cwd,
+                          timeout=300)
 
 
 def test_roll_json_has_the_documented_keys():
@@ -44,7 +45,8 @@ def test_roll_json_has_the_documented_keys():
 
 
 def test_roll_us_units_and_exports(tmp_path):
-    done = treadex("roll", "block-tiebar", "--element-mm", "2", "--load-lbf", "900", "--speed-mph", "50", "--units", "us",
+    done = treadex("roll", "block-tiebar", "--element-mm", "2", "--load-lbf", "900", "--speed-mph", "50",
+                   "--units", "us",
                    "--road-kind", "aggregate", "--road-mpd-mm", "1.0", "--probe", "30,40", "--out", tmp_path / "run.nc",
                    "--force-field", tmp_path / "field.csv", "--window-ms", "0,1", "--json")
     assert done.returncode == 0, done.stderr
@@ -73,15 +75,18 @@ def test_roll_from_saved_tread_and_csv_histories(tmp_path):
 @pytest.mark.parametrize(
     "args, message",
     [
-        (["--speed-kmh", "0"], "argument --speed-kmh: must be > 0, got 0"),
+        (["--speed-kmh", "0"], "--speed-kmh: must lie in [0.1, 500] km/h, got 0 km/h"),
         (["--speed-kmh", "80", "--distance-m", "0.05"], "shorter than one patch passage"),
         (["--speed-kmh", "80", "--patch-width-mm", "400"], "footprint.width: 400 mm is wider than the tread (160 mm)"),
-        (["--speed-kmh", "80", "--road-kind", "file", "--road-file", "short.npy", "--road-file-dx-mm", "2"], "road: 0.2 m long, shorter than the"),
+        (["--speed-kmh", "80", "--road-kind", "file", "--road-file", "short.npy", "--road-file-dx-mm", "2"],
+         "road: 0.2 m long, shorter than the"),
         (["--speed-kmh", "80", "--road-kind", "random", "--road-mpd-mm", "3", "--stiffness", "5"], "P_avg: is"),
-        (["--speed-kmh", "80", "--window-ms", "5,1", "--force-field", "f.nc"], "window-ms: 5,1 must lie inside the run"),
+        (["--speed-kmh", "80", "--window-ms", "5,1", "--force-field", "f.nc"],
+         "window-ms: 5,1 must lie inside the run"),
         (["--speed-kmh", "80", "--probe", "999,0"], "probe (999, 0): outside the patch"),
         (["--speed-kmh", "80", "--probe", "a,b"], "argument --probe: expected ROW,COL"),
-        (["--speed-kmh", "80", "--window-ms", "nan,1", "--force-field", "f.npz"], "window-ms: START and STOP must be finite"),
+        (["--speed-kmh", "80", "--window-ms", "nan,1", "--force-field", "f.npz"],
+         "window-ms: START and STOP must be finite"),
         (["--speed-kmh", "80", "--out", "r.xyz"], "out: unknown format of 'r.xyz' (use .nc or .csv)"),
     ],
 )

@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from core.mechanics import dynamics as td
 from core import units
 from core.errors import TreadexError
+from core.mechanics import dynamics as td
 
 E_PAPER = units.psi_to_pa(520)  # paper: 520 psi (3.6 MPa)
 R_PAPER = units.US.to_si("weight_density", 0.0415)  # paper: 0.0415 lb/in³
@@ -80,8 +80,10 @@ def test_resolution_and_nyquist():
         (lambda: td.rod_natural_frequencies(55.9, -0.01), r"tread_height: must be > 0"),
         (lambda: td.rod_natural_frequencies(55.9, 0.01, modes=0), r"modes: must be an integer in \[1, 1000\], got 0"),
         (lambda: td.rod_natural_frequencies(55.9, 0.01, modes=10**8), r"modes: must be an integer in \[1, 1000\]"),
-        (lambda: td.rod_natural_frequencies(55.9, 1e-320), r"tread_height: 1e-320 m gives infinite natural frequencies"),
-        (lambda: td.wave_speed_from_density(520.0, 1e-320), r"density: 1e-320 with modulus 520.0 Pa gives an infinite wave speed"),
+        (lambda: td.rod_natural_frequencies(55.9, 1e-320),
+         r"tread_height: 1e-320 m gives infinite natural frequencies"),
+        (lambda: td.wave_speed_from_density(520.0, 1e-320),
+         r"density: 1e-320 with modulus 520.0 Pa gives an infinite wave speed"),
         (lambda: td.discretise(55.9, steps=float("nan")), r"steps: must be an integer >= 2, got nan"),
         (lambda: td.wave_speed("soft", 1.0), r"modulus: expected a number, got 'soft'"),
     ],

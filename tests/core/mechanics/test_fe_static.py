@@ -12,8 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from skfem import Basis, ElementQuad1, ElementVector, FacetBasis, LinearForm, MeshQuad, asm, condense, solve
 
-from core.mechanics import plane_strain as fe
 from core.errors import TreadexError
+from core.mechanics import plane_strain as fe
 from core.mechanics.fe_static import rib_analysis, single_block
 from core.mechanics.section import TreadSection, mesh_rib_cell
 from core.units import INCH

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from core.errors import TreadexError
-from core.tread.rib_factor import FE_TABLE_PATH, TableRibFactorLaw, rib_factor_law
-from core.mechanics.rib_table import TABLE_PATH, compute_rib_factor_grid, rib_factor_table_dict
 from core.mechanics.fe_static import rib_analysis
+from core.mechanics.rib_table import TABLE_PATH, compute_rib_factor_grid, rib_factor_table_dict
 from core.mechanics.section import TreadSection
+from core.tread.rib_factor import FE_TABLE_PATH, TableRibFactorLaw, rib_factor_law
 from core.units import INCH
 
 
