@@ -22,7 +22,8 @@ scikit-image or scikit-fem until a command needs them.
 
 import lazy_loader as _lazy
 
-from .errors import TreadexError, TreadexWarning
+from .errors import TreadexError as TreadexError
+from .errors import TreadexWarning as TreadexWarning
 
 __version__ = "0.1.0"
 
