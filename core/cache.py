@@ -4,16 +4,19 @@ Results are keyed on SHA-256 digests of what determines them (a design's
 :attr:`~core.design.Design.key`, or a stage's share of it). A value is measured
 when it is stored (the bytes of every numpy array it reaches, each buffer once)
 and its arrays are made read-only, so no user of a shared result can change it
-under another. The least recently used values are dropped when the total would
-pass the bound (default 1 GB; ``TREADEX_CACHE_MB`` in the environment, or
-:func:`configure`). Concurrent requests for one key wait for one computation.
+under another. A buffer that several values hold (a stage whose value is another's,
+a run re-timed from a roll) is counted once, while any of them is kept. The least
+recently used values are dropped when the total would pass the bound (default 1 GB;
+``TREADEX_CACHE_MB`` in the environment, or :func:`configure`). Concurrent requests
+for one key wait for one computation, and :attr:`ResultCache.built` counts the builds
+of each kind of value (the part of a key before its first ``:``, a stage's name).
 """
 
 import dataclasses
 import os
 import threading
 import types
-from collections import OrderedDict
+from collections import Counter, OrderedDict
 
 import numpy as np
 
@@ -50,14 +53,20 @@ class ResultCache:
     >>> a = cache.get("k", lambda: np.zeros(100))
     >>> cache.get("k", lambda: None) is a, a.flags.writeable, cache.stats()["bytes"]
     (True, False, 800)
+    >>> b = cache.get("view:k", lambda: a[:50])  # the same buffer: counted once
+    >>> cache.stats()["bytes"], cache.built["view"]
+    (800, 1)
     """
 
     def __init__(self, max_bytes=DEFAULT_MAX_BYTES):
         self.max_bytes = int(max_bytes)
         self.hits = 0
         self.misses = 0
+        #: Builds of each kind of value (a key's part before its first ":").
+        self.built = Counter()
         self._lock = threading.Lock()
-        self._items = OrderedDict()  # key → (value, bytes)
+        self._items = OrderedDict()  # key → (value, {buffer id: bytes})
+        self._held = {}  # buffer id → [bytes, values holding it]
         self._building = {}  # key → Event, set when its build ends
         self._bytes = 0
 
@@ -82,7 +91,7 @@ class ResultCache:
             event.wait()
         try:
             value = build()
-            size = freeze(value)
+            buffers = _frozen_buffers(value)
         except BaseException:
             with self._lock:
                 del self._building[key]
@@ -90,7 +99,8 @@ class ResultCache:
             raise
         with self._lock:
             self.misses += 1
-            self._store(key, value, size)
+            self.built[str(key).split(":", 1)[0]] += 1
+            self._store(key, value, buffers)
             del self._building[key]
         event.set()
         return value
@@ -101,28 +111,39 @@ class ResultCache:
             item = self._items.get(key)
             return default if item is None else item[0]
 
-    def _store(self, key, value, size):
-        if size > self.max_bytes:
+    def _store(self, key, value, buffers):
+        if sum(buffers.values()) > self.max_bytes:
             return  # larger than the whole bound: returned, not kept
-        self._items[key] = (value, size)
-        self._bytes += size
-        while self._bytes > self.max_bytes:
-            _, (_, dropped) = self._items.popitem(last=False)
-            self._bytes -= dropped
+        self._items[key] = (value, buffers)
+        for buffer, size in buffers.items():
+            held = self._held.setdefault(buffer, [size, 0])
+            self._bytes += size if held[1] == 0 else 0
+            held[1] += 1
+        self._drop_to(self.max_bytes)
+
+    def _drop_to(self, bound):
+        """Drop the least recently used values until the bytes held are within ``bound``."""
+        while self._items and self._bytes > bound:
+            _, (_, buffers) = self._items.popitem(last=False)
+            for buffer in buffers:
+                held = self._held[buffer]
+                held[1] -= 1
+                if held[1] == 0:
+                    self._bytes -= held[0]
+                    del self._held[buffer]
 
     def clear(self):
         """Drop every value."""
         with self._lock:
             self._items.clear()
+            self._held.clear()
             self._bytes = 0
 
     def resize(self, max_bytes):
         """Change the bound [bytes], dropping the oldest values that no longer fit."""
         with self._lock:
             self.max_bytes = int(max_bytes)
-            while self._items and self._bytes > self.max_bytes:
-                _, (_, dropped) = self._items.popitem(last=False)
-                self._bytes -= dropped
+            self._drop_to(self.max_bytes)
 
     def stats(self):
         """Hits, misses, entries, bytes held and the bound."""
@@ -133,15 +154,23 @@ class ResultCache:
 
 def freeze(value):
     """Make every numpy array ``value`` reaches read-only; return their bytes (each buffer counted once)."""
-    seen, buffers, total = set(), set(), 0
+    return sum(_frozen_buffers(value).values())
+
+
+def _frozen_buffers(value):
+    """Make every numpy array ``value`` reaches read-only; ``{id: bytes}`` of the buffers (and bytes) it holds.
+
+    Another cache is not walked into (a result may name the cache it came from).
+    """
+    seen, buffers = set(), {}
     stack = [value]
     while stack:
         item = stack.pop()
         if item is None or isinstance(item, (bool, int, float, complex, str, bytes, type, types.ModuleType,
-                                             types.FunctionType, types.BuiltinFunctionType, types.MethodType)):
+                                             types.FunctionType, types.BuiltinFunctionType, types.MethodType,
+                                             ResultCache)):
             if isinstance(item, bytes):
-                total += len(item) if id(item) not in seen else 0
-                seen.add(id(item))
+                buffers[id(item)] = len(item)
             continue
         if id(item) in seen:
             continue
@@ -150,9 +179,7 @@ def freeze(value):
             base = item
             while isinstance(base.base, np.ndarray):
                 base = base.base
-            if id(base) not in buffers:
-                buffers.add(id(base))
-                total += base.nbytes
+            buffers[id(base)] = base.nbytes
             item.flags.writeable = False
             continue
         if isinstance(item, np.generic):
@@ -165,7 +192,7 @@ def freeze(value):
             stack.extend(vars(item).values())
         elif hasattr(item, "__slots__"):
             stack.extend(getattr(item, name) for name in item.__slots__ if hasattr(item, name))
-    return total
+    return buffers
 
 
 #: The cache of this process.

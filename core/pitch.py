@@ -1,10 +1,12 @@
-"""A design's pitch sequence: its rules, a new sequence applied, and the excitation before and after.
+"""A design's pitch sequence: its rules, a search under them, a new sequence applied, and the excitation compared.
 
 The analysis and the search are in :mod:`core.tread.pitch_design` and
 :mod:`core.tread.pitch_search`; this module ties them to a
 :class:`~core.design.Design`: the sequence it lays out, the ratios of its
-letters, the same design with another sequence, and the rolled excitation of
-both.
+letters, a search with progress and a stop (:func:`search_sequence`, what the app
+runs), the same design with another sequence, and the figures of the rolled
+excitation of both (:class:`PitchComparison`, the value of the ``pitch comparison``
+stage of :mod:`core.simulation`: :meth:`core.simulation.Simulation.pitch_comparison`).
 """
 
 from dataclasses import dataclass
@@ -13,9 +15,9 @@ import numpy as np
 
 from .design import Design
 from .errors import TreadexError
-from .simulation import simulate
-from .tread.pitch_constraints import PitchRules
-from .tread.pitch_design import analyse
+from .tread.pitch_constraints import ENUMERATION_LIMIT, PitchRules, sequence_count
+from .tread.pitch_design import decode
+from .tread.pitch_search import exhaustive_search, tabu_search
 
 
 def design_sequence(design):
@@ -67,7 +69,7 @@ class PitchComparison:
         out = {}
         for name, simulation, analysis in (("before", self.before, self.analysis_before),
                                            ("after", self.after, self.analysis_after)):
-            order, frequency, amplitude = rolled_peak(simulation, analysis.orders, zone)
+            order, frequency, amplitude = rolled_peak(simulation.run, analysis.orders, zone)
             tone = simulation.run.pitch_tone(zone)
             out[name] = {"sequence": analysis.sequence, "tonal_peak": analysis.tonal_peak,
                          "tonal_peak_order": analysis.tonal_peak_order, "rolled_peak_order": order,
@@ -81,13 +83,12 @@ class PitchComparison:
         return list(dict.fromkeys([*self.before.notes, *self.after.notes]))
 
 
-def rolled_peak(simulation, orders, zone="leading"):
-    """The strongest spectral line of a zone force between two orders: ``(order, frequency [Hz], amplitude [N])``.
+def rolled_peak(run, orders, zone="leading"):
+    """The strongest spectral line of a run's zone force between two orders: ``(order, frequency [Hz], amplitude [N])``.
 
     The order of a line is its frequency over the rotation frequency; a run of one
     revolution has one line per order.
     """
-    run = simulation.run
     spectrum = run.spectrum(zone, window="boxcar")
     line_orders = spectrum.frequency / run.kinematics.rotation_frequency
     inside = (line_orders >= orders[0] - 1e-9) & (line_orders <= orders[1] + 1e-9)
@@ -97,13 +98,53 @@ def rolled_peak(simulation, orders, zone="leading"):
     return float(line_orders[index]), float(spectrum.frequency[index]), float(spectrum.values[index])
 
 
-def compare_sequences(design, sequence, orders=None):
-    """Roll ``design`` and the design with ``sequence``; the excitation of both (:class:`PitchComparison`).
+@dataclass(frozen=True)
+class SearchOutcome:
+    """The best sequence a search found under its rules."""
 
-    The runs' notes are issued as warnings, as :func:`~core.simulation.simulate` issues them.
+    sequence: str  #: letters
+    objective: float  #: its objective value
+    exact: bool  #: every sequence was tried (the global optimum)
+    stopped: bool  #: stopped early (the best of what it ran)
+
+
+def search_sequence(rules, objective, restarts, iterations, seed, progress=None):
+    """The best sequence under ``rules``: every one when few enough, else ``restarts`` tabu searches.
+
+    Parameters
+    ----------
+    rules : PitchRules
+    objective : core.tread.pitch_search.Objective
+    restarts, iterations : int
+        Tabu searches and the iterations of each.
+    seed : int
+        The same seed gives the same sequence (as :func:`core.tread.pitch_search.optimise`'s restarts).
+    progress : callable, optional
+        ``progress(done, total, best)`` every 50 iterations and after each restart
+        (``done`` of ``total`` iterations, ``best`` the lowest objective seen); a true
+        return stops the search at once, with the best of what it ran.
+
+    Returns
+    -------
+    SearchOutcome
     """
-    after_design = apply_sequence(design, sequence)
-    ratios = rules_of(design).ratios
-    return PitchComparison(before=simulate(design), after=simulate(after_design),
-                           analysis_before=analyse(design_sequence(design), ratios, orders),
-                           analysis_after=analyse(after_design.tread.pitch_sequence, ratios, orders))
+    total = restarts * iterations
+    report = progress or (lambda done, total, best: False)
+    if sequence_count(rules) <= ENUMERATION_LIMIT:
+        codes, value, _ = exhaustive_search(rules, objective)
+        report(total, total, value)
+        return SearchOutcome(decode(codes, rules.sizes), value, exact=True, stopped=False)
+    best, best_codes, stopped, live = None, None, False, [None]
+    for restart in range(restarts):
+        def step(iteration, value, restart=restart):
+            live[0] = value if live[0] is None else min(live[0], value)
+            return bool(report(restart * iterations + iteration, total, live[0]))
+
+        codes, value, _, _ = tabu_search(rules, objective, seed, restart, iterations, progress=step)
+        if best is None or value < best - 1e-15:
+            best, best_codes = value, codes
+        live[0] = best if live[0] is None else min(live[0], best)
+        stopped = bool(report((restart + 1) * iterations, total, live[0]))
+        if stopped:
+            break
+    return SearchOutcome(decode(best_codes, rules.sizes), best, exact=False, stopped=stopped)

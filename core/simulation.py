@@ -1,40 +1,50 @@
-"""From a design to its result: :func:`simulate`, the one path every face of treadex takes.
+"""From a design to its result: :func:`simulate`, the one path every face of treadex takes, as declared stages.
 
-The stages run in the pipeline's order, each cached in the process's shared
-:data:`core.cache.RESULTS` on a digest of exactly what it depends on:
+Each stage (:class:`core.stages.Stage`, in :data:`STAGES`) names the design paths it
+reads and the stages it takes; its cache key in the process's shared
+:data:`core.cache.RESULTS` is derived from exactly those. In the pipeline's order:
 
-1. tread: the image (or library pattern) → T, IT and the groove regions;
-2. footprint: G on the tread's element grid;
-3. road: the heights over :func:`~core.rolling.run.road_extent`, the one rule for
-   how much road a run needs (with the half-space on a finer contact grid: built on
-   that grid, and the elements hold its averages);
-3b. contact, with ``road.contact == "halfspace"`` only: the half-space R of the whole
-   road strip, solved once (:func:`core.road.halfspace.halfspace_road_pressure`) and
-   windowed per step by the roll, keyed on the road, the contact settings, the
-   compound's modulus and the nominal pressure F_t / A_c;
-4. roll: Eq. 7-8 at every step. The method is quasi-static, so the roll does not
-   depend on the speed (for a run given in revolutions or metres): another speed
-   re-times the cached roll (:meth:`~core.rolling.run.RollingRun.at_speed`), and a
-   new road reuses the tread-side sums of the last roll of the same tread and patch.
+1. ``tread``: the image (or library pattern, keyed with its image's digest) → T, IT
+   and the groove regions; ``grid``: its element size dx × dy (keyed by value, so a
+   new tread on the same grid keeps the footprint), where the footprint must fit;
+2. ``footprint``: G on that grid;
+3. ``extent``: the steps and the road a run needs (:func:`~core.rolling.run.road_extent`),
+   keyed by value; ``contact grid``: the half-space's finer cells (the element grid
+   otherwise); ``contact road``: the heights on it; ``road``: their averages on the
+   elements (the contact road itself on the element grid);
+4. ``pressure``: the nominal pressure F_t / A_c; ``contact``: with ``road.contact ==
+   "halfspace"`` the half-space R of the whole road strip, solved once
+   (:func:`core.road.halfspace.halfspace_road_pressure`) and windowed per step by the
+   roll (None with the bedding, whose R the roll computes);
+5. ``roll``: Eq. 7-8 at every step. The method is quasi-static, so the roll does not
+   depend on the speed for a run given in revolutions or metres (``speed`` keys it only
+   for a duration); ``run`` re-times it to the design's speed
+   (:meth:`~core.rolling.run.RollingRun.at_speed`). A new road reuses the tread-side
+   sums of the last roll of the same tread, patch, steps and analysis.
 
-:func:`respond` adds the belt's response to a design's roll (:mod:`core.response`), cached
-on the design's key.
+Stages not every caller needs are computed on first access, through the same cache:
+:attr:`Simulation.response` (the belt's response, ``response``),
+:attr:`Simulation.mechanics` (the FE section, ``mechanics``),
+:attr:`Simulation.contact_comparison` (R under both contact models, ``contact
+comparison``) and :meth:`Simulation.pitch_comparison` (another pitch sequence rolled,
+``pitch comparison``). :func:`respond`, :func:`solve_mechanics` and
+:func:`compare_sequences` are the same stages for the callers that start from a design.
 
 Every stage records the warnings it gave; :func:`simulate` gives them again on
 every call (cached or not) and lists them in :attr:`Simulation.notes`, so the same
 design always says the same things.
 """
 
-import dataclasses
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ._warnings import captured
 from .cache import RESULTS
-from .design import Design, canonical_digest, library_image_digest
+from .design import Design, library_image_digest
 from .errors import TreadexError
 from .rolling.kinematics import rolling_kinematics
 from .rolling.run import RollingOptions, road_extent, simulate_rolling
+from .stages import Evaluation, Stage
 from .units import MILLIMETRE
 
 
@@ -59,6 +69,8 @@ class Simulation:
     contact_road : core.road.surface.RoadSurface
         The road on the half-space's contact grid (``road`` itself unless the design
         rolls with the half-space on a finer ``road.contact_element_size``).
+    stages : core.stages.Evaluation
+        The design's stages, for the ones computed on first access (:meth:`stage`).
     """
 
     design: Design
@@ -68,6 +80,7 @@ class Simulation:
     run: object
     notes: tuple = ()
     contact_road: object = None
+    stages: object = field(default=None, repr=False)
 
     @property
     def pattern(self):
@@ -91,6 +104,57 @@ class Simulation:
         """See :meth:`core.rolling.run.RollingRun.pitch_tone`."""
         return self.run.pitch_tone(zone)
 
+    # ------------------------------------------------------------------ the stages on first access
+    def stage(self, name, progress=None, elsewhere=None, **arguments):
+        """The value of the design's stage ``name`` (:data:`STAGES`), built on first access and cached.
+
+        Parameters
+        ----------
+        name : str
+            A stage of :data:`STAGES`.
+        progress : callable, optional
+            ``progress(fraction, message)`` during a long build; it may raise to stop it.
+        elsewhere : callable, optional
+            ``elsewhere(build, inputs)`` runs a build that is not cached (in a child
+            process: :meth:`core.jobs.Job.in_child`).
+        **arguments
+            The arguments of a parametrised stage (``pitch comparison``: ``sequence``, ``orders``).
+        """
+        if name not in STAGES:
+            raise TreadexError(f"stage: {name!r} is not a stage; valid: {', '.join(STAGES)}")
+        return self._stages().value(name, progress=progress, elsewhere=elsewhere, **arguments)
+
+    def key(self, name, **arguments):
+        """The cache key of the design's stage ``name``: what it reads, digested (equal keys, equal values)."""
+        return self._stages().key(name, arguments)
+
+    def _stages(self):
+        if self.stages is None:  # built by hand: the shared cache
+            object.__setattr__(self, "stages", Evaluation(STAGES, self.design, RESULTS))
+        return self.stages
+
+    @property
+    def response(self):
+        """The belt's :class:`~core.response.response.BeltResponse` to this run (``design.belt``)."""
+        return self.stage("response")
+
+    @property
+    def mechanics(self):
+        """The :class:`MechanicsSolution` of the design's FE tread section (``design.mechanics``)."""
+        return self.stage("mechanics")
+
+    @property
+    def contact_comparison(self):
+        """R under the Winkler bedding and the half-space where the patch first stands on the road
+        (:class:`~core.road.comparison.ContactComparison`)."""
+        return self.stage("contact comparison")
+
+    def pitch_comparison(self, sequence, orders=None):
+        """This design and the same with ``sequence`` as its pitch sequence, both rolled
+        (:class:`~core.pitch.PitchComparison`); ``orders`` (low, high) bounds the tonal band."""
+        return self.stage("pitch comparison", sequence=str(sequence).strip().upper(),
+                          orders=None if orders is None else [int(orders[0]), int(orders[1])])
+
 
 def simulate(design, cache=None, progress=None, warn=True):
     """Run a design: tread → footprint and road → rolling (Eq. 7-8 at every step).
@@ -103,7 +167,7 @@ def simulate(design, cache=None, progress=None, warn=True):
         Where stage results are kept (default: the process's shared cache).
     progress : callable, optional
         ``progress(fraction, message)`` during the long stages (the half-space
-        solve: ``fraction`` in [0, 1] of its segments); informational only.
+        solve: ``fraction`` in [0, 1] of its segments); it may raise to stop the run.
     warn : bool, default True
         Give the run's warnings again as Python warnings. False keeps them in
         :attr:`Simulation.notes` only, without touching the warning filters (what a
@@ -127,96 +191,31 @@ def simulate(design, cache=None, progress=None, warn=True):
     """
     if not isinstance(design, Design):
         raise TreadexError(f"simulate: expected a Design, got {type(design).__name__}")
-    cache = RESULTS if cache is None else cache
+    stages = Evaluation(STAGES, design, RESULTS if cache is None else cache, progress)
+    values = {name: stages.value(name) for name in ("tread", "footprint", "contact road", "road", "run")}
+    roll, run = stages.value("roll"), values["run"]
     notes = []
-
-    tread_key = _tread_key(design)
-    tread = _staged(cache, "tread", tread_key, lambda: build_tread(design.tread), notes)
-    pattern = tread.pattern
-
-    footprint_key = canonical_digest({"footprint": design.footprint.to_dict(embed=False), "dx": pattern.dx, "dy": pattern.dy})
-    _check_width(design.footprint, pattern)
-    footprint = _staged(cache, "footprint", footprint_key,
-                        lambda: build_footprint(design.footprint, pattern.dx, pattern.dy), notes)
-
-    operating = design.operating
-    with captured():
-        warnings.simplefilter("ignore")  # sizes only: the run checks the sampling and warns
-        kinematics = rolling_kinematics(operating.speed, pattern.dx, pattern.circumferential_length,
-                                        footprint.shape[0], upper_frequency=0.0, **operating.run_length)
-    length, width = road_extent(kinematics, footprint.shape[1], pattern.dy)
-    halfspace = design.road.contact == "halfspace"
-    sx, sy = _contact_subdivision(design.road, pattern) if halfspace else (1, 1)
-    road_key = canonical_digest({"road": design.road.relevant(), "extent": [length, width],
-                                 "grid": [pattern.dx / sx, pattern.dy / sy]})
-    road = _staged(cache, "road", road_key,
-                   lambda: build_road(design.road, length, width, pattern.dx / sx, pattern.dy / sy), notes)
-    contact_road, contact_road_key = road, road_key
-    if (sx, sy) != (1, 1):  # built on the contact grid: the elements hold its averages
-        from .road.surface import coarsen_road
-
-        road_key = canonical_digest({"coarsened": contact_road_key, "subdivision": [sx, sy]})
-        road = _staged(cache, "road", road_key, lambda: coarsen_road(contact_road, sx, sy), notes)
-    texture, contact_key = None, None
-    if halfspace:
-        from .road.halfspace import halfspace_road_pressure, nominal_pressure
-
-        p0 = nominal_pressure(operating.load, footprint)
-        contact_key = canonical_digest({"road": contact_road_key, "subdivision": [sx, sy],
-                                        "poisson": design.road.poisson, "modulus": design.compound.modulus,
-                                        "pressure": p0})
-        report = None if progress is None else (
-            lambda k, total, iterations: progress(k / total, f"half-space contact: segment {k + 1} of {total}, "
-                                                             f"{iterations} iterations"))
-        texture = _staged(cache, "contact", contact_key, lambda: halfspace_road_pressure(
-            contact_road.heights, contact_road.dx, contact_road.dy, p0, design.compound.modulus, design.road.poisson,
-            (sx, sy), progress=report), notes, record=False)  # it warns of nothing: errors only
-
-    options = rolling_options(design)
-    speed_free = operating.duration is None  # a duration sets the steps through the speed
-    tread_side_key = canonical_digest({"tread": tread_key, "footprint": footprint_key, "steps": kinematics.steps,
-                                       "analysis": design.analysis.to_dict(embed=False), "start_row": operating.start_row})
-    # R from the bedding's settings, or from the half-space solve (keyed with its own settings)
-    texture_part = {"contact": contact_key} if halfspace else {
-        "bedding": [design.road.stiffness, design.road.reference_percentile]}
-    roll_key = canonical_digest({
-        "tread_side": tread_side_key, "road": road_key, "load": operating.load, "compound": _plain(design.compound),
-        **texture_part, "run_length": operating.run_length, "speed": None if speed_free else operating.speed,
-    })
-
-    def roll():
-        previous = cache.peek("tread-side:" + tread_side_key)
-        run = simulate_rolling(pattern, footprint, road, operating.load, operating.speed, compound=design.compound,
-                               options=options, previous=previous, texture=texture, **operating.run_length)
-        cache.get("tread-side:" + tread_side_key, lambda: run)
-        return run
-
-    rolled_notes = []
-    rolled = _staged(cache, "roll", roll_key, roll, rolled_notes)
-    notes += [n for n in rolled_notes if n[1] not in rolled.warnings]  # sampling: checked at this speed below
-    if rolled.kinematics.speed == operating.speed:
-        run = rolled
-        timing = [n for n in rolled_notes if n[1] in rolled.warnings]
-    else:
-        timing = []
-        run = _staged(cache, "timing", canonical_digest([roll_key, operating.speed]),
-                      lambda: rolled.at_speed(operating.speed), timing)
-    notes += timing
+    for name in stages.notes:
+        given = stages.notes[name]
+        if name == "roll" and run is not roll:  # its sampling warnings were given again at this speed
+            given = [n for n in given if n[1] not in roll.warnings]
+        notes += given
     unique = {}
     for category, message in notes:
         unique.setdefault(message, category)
     for message, category in unique.items() if warn else ():
         warnings.warn(message, category, stacklevel=2)
-    return Simulation(design=design, tread=tread, footprint=footprint, road=road, run=run,
-                      notes=tuple(sorted(m.splitlines()[0] for m in unique)), contact_road=contact_road)
+    return Simulation(design=design, tread=values["tread"], footprint=values["footprint"], road=values["road"],
+                      run=run, notes=tuple(sorted(m.splitlines()[0] for m in unique)),
+                      contact_road=values["contact road"], stages=stages)
 
 
 def respond(design, cache=None, warn=True):
     """The belt's response to a design's roll: the one path from a design to its tire response.
 
     The design is simulated (:func:`simulate`, cached), and its roll drives the belt of
-    ``design.belt`` (:func:`core.response.response.belt_response`); the response is
-    cached in the shared :data:`core.cache.RESULTS` on the design's key (which holds the belt).
+    ``design.belt`` (:func:`core.response.response.belt_response`): the ``response``
+    stage, keyed on the belt, the run and the tread.
 
     Parameters
     ----------
@@ -240,77 +239,258 @@ def respond(design, cache=None, warn=True):
     >>> response.belt.model, response.modes.lateral_orders.tolist()
     ('ring', [0])
     """
-    from .response.response import Radiation, belt_response
-
-    cache = RESULTS if cache is None else cache
     simulation = simulate(design, cache=cache, warn=warn)
-    belt = design.belt
-    pattern = simulation.pattern
-
-    def build():
-        try:
-            return belt_response(simulation.result, belt.parameters(pattern.circumferential_length, pattern.width),
-                                 belt.mode_cutoff, belt.upper_frequency, lateral=belt.point_lateral,
-                                 radiation=Radiation(belt.radiation_length, belt.radiation_efficiency,
-                                                     belt.horn_gain_db),
-                                 max_circumferential_order=belt.max_circumferential_order,
-                                 max_lateral_order=belt.max_lateral_order, rotation=belt.rotation)
-        except TreadexError as exc:
-            message = str(exc)
-            raise TreadexError(message if message.startswith(("belt.", "footprint")) else f"belt: {message}") from None
-
-    return simulation, cache.get("response:" + canonical_digest({"design": design.key}), build)
+    return simulation, simulation.response
 
 
-def _staged(cache, stage, key, build, notes, record=True):
-    """A stage's value from the cache (or built), adding the warnings it gave to ``notes``.
+def evaluate(design, name, cache=None, progress=None, elsewhere=None, **arguments):
+    """One stage of a design (and the stages it takes), without simulating the rest.
 
-    Recording holds the process's warning-filter lock (:mod:`core._warnings`) for the
-    whole build, so ``record=False`` builds a long stage that gives no warnings (the
-    half-space solve, tens of seconds) without it: other threads' stages (another
-    session of the app) would wait on that lock.
+    Parameters are those of :meth:`Simulation.stage`; ``cache`` as in :func:`simulate`.
     """
-    if not record:
-        return cache.get(f"{stage}:{key}", build)
-
-    def recorded():
-        with captured(record=True) as caught:
-            warnings.simplefilter("always")
-            value = build()
-        return value, tuple((w.category, str(w.message)) for w in caught)
-
-    value, given = cache.get(f"{stage}:{key}", recorded)
-    notes.extend(given)
-    return value
+    if name not in STAGES:
+        raise TreadexError(f"stage: {name!r} is not a stage; valid: {', '.join(STAGES)}")
+    stages = Evaluation(STAGES, design, RESULTS if cache is None else cache, progress)
+    return stages.value(name, elsewhere=elsewhere, **arguments)
 
 
-def _tread_key(design):
-    body = {"tread": design.tread.to_dict(embed=False)}
-    if design.tread.pattern is not None:
-        body["library_image_sha256"] = library_image_digest(design.tread.pattern)
-    return canonical_digest(body)
+def solve_mechanics(mechanics, cache=None, elsewhere=None):
+    """Solve a :class:`~core.design.MechanicsDesign`: static block, rib analysis and dynamic FRF (cached).
+
+    The ``mechanics`` stage of a design with this section. Pure and thread-safe;
+    ``elsewhere`` as in :meth:`Simulation.stage` (the app builds it in a child process).
+    """
+    return evaluate(Design().replace("mechanics", mechanics), "mechanics", cache=cache, elsewhere=elsewhere)
 
 
-def _contact_subdivision(road, pattern):
-    """Contact cells per element of the half-space grid; the design's field named in an error."""
+def compare_sequences(design, sequence, orders=None, cache=None, warn=True):
+    """Roll ``design`` and the design with ``sequence``; the excitation of both (:class:`~core.pitch.PitchComparison`).
+
+    The ``pitch comparison`` stage; the runs' notes are issued as warnings, as
+    :func:`simulate` issues them (``warn``).
+    """
+    comparison = simulate(design, cache=cache, warn=warn).pitch_comparison(sequence, orders)
+    if warn:
+        simulate(comparison.after.design, cache=cache, warn=True)  # cached: its warnings given again
+    return comparison
+
+
+# --------------------------------------------------------------------------- the stages' builds
+def _tread(inputs):
+    return build_tread(inputs.read("tread"))
+
+
+def _library_image(read):
+    """A library pattern is named by its image's bytes too (a regenerated library is another input)."""
+    pattern = read("tread").pattern
+    return {} if pattern is None else {"library_image_sha256": library_image_digest(pattern)}
+
+
+def _grid(inputs):
+    pattern = inputs["tread"].pattern
+    width = inputs.read("footprint.width")
+    if width > pattern.width * (1 + 1e-9):
+        raise TreadexError(f"footprint.width: {width / MILLIMETRE:g} mm is wider than the tread "
+                           f"({pattern.width / MILLIMETRE:g} mm)")
+    return {"dx": pattern.dx, "dy": pattern.dy}
+
+
+def _footprint(inputs):
+    grid = inputs["grid"]
+    return build_footprint(inputs.read("footprint"), grid["dx"], grid["dy"])
+
+
+def _speed(inputs):
+    return {"speed": inputs.read("operating.speed"), "timed": "duration" in inputs.read("operating.run_length")}
+
+
+def _speed_key(value):
+    """A run given in revolutions or metres rolls at any speed the same way: the speed keys only a duration."""
+    return value if value["timed"] else {"speed": None}
+
+
+def _extent(inputs):
+    pattern, footprint = inputs["tread"].pattern, inputs["footprint"]
+    with captured():
+        warnings.simplefilter("ignore")  # sizes only: the run checks the sampling and warns
+        kinematics = rolling_kinematics(inputs["speed"]["speed"], pattern.dx, pattern.circumferential_length,
+                                        footprint.shape[0], upper_frequency=0.0,
+                                        **inputs.read("operating.run_length"))
+    length, width = road_extent(kinematics, footprint.shape[1], pattern.dy)
+    return {"steps": kinematics.steps, "length": length, "width": width}
+
+
+def _contact_grid(inputs):
+    """The half-space's contact cells: ``subdivision`` per element; the element grid with the bedding."""
     from .road.halfspace import contact_subdivision
 
+    grid = inputs["grid"]
+    sx, sy = 1, 1
+    if inputs.read("road.contact") == "halfspace":
+        try:
+            sx, sy = contact_subdivision(grid["dx"], grid["dy"], inputs.read("road.contact_element_size"))
+        except TreadexError as exc:
+            raise TreadexError(f"road.{exc}") from None
+    return {"dx": grid["dx"] / sx, "dy": grid["dy"] / sy, "subdivision": [sx, sy]}
+
+
+def _contact_road(inputs):
+    extent, grid = inputs["extent"], inputs["contact grid"]
+    return build_road(inputs.read("road.relevant"), extent["length"], extent["width"], grid["dx"], grid["dy"])
+
+
+def _road(inputs):
+    """The road on the elements: the contact road itself, or its averages over each element's cells."""
+    road = inputs["contact road"]
+    sx, sy = inputs["contact grid"]["subdivision"]
+    if (sx, sy) == (1, 1):
+        return road
+    from .road.surface import coarsen_road
+
+    return coarsen_road(road, sx, sy)
+
+
+def _pressure(inputs):
+    from .road.halfspace import nominal_pressure
+
+    return {"p0": nominal_pressure(inputs.read("operating.load"), inputs["footprint"])}
+
+
+def _contact(inputs):
+    settings = inputs.read("road.contact_settings")
+    if settings["contact"] != "halfspace":
+        return None  # the bedding's R is the roll's
+    from .road.halfspace import halfspace_road_pressure
+
+    road, grid, progress = inputs["contact road"], inputs["contact grid"], inputs.progress
+    report = None if progress is None else (
+        lambda k, total, iterations: progress(k / total, f"half-space contact: segment {k + 1} of {total}, "
+                                                         f"{iterations} iterations"))
+    return halfspace_road_pressure(road.heights, road.dx, road.dy, inputs["pressure"]["p0"],
+                                   inputs.read("compound.modulus"), settings["poisson"],
+                                   tuple(grid["subdivision"]), progress=report)
+
+
+def _roll(inputs):
+    from .road.halfspace import DEFAULT_POISSON
+
+    analysis, road_contact = inputs.read("analysis"), inputs.read("road.contact_settings")
+    options = RollingOptions(
+        edge_band_fraction=analysis.edge_band_fraction, lateral_bands=analysis.lateral_bands, ribs=analysis.ribs,
+        probes=analysis.probes, start_row=inputs.read("operating.start_row"),
+        upper_frequency=analysis.upper_frequency, stiffness=inputs.read("road.stiffness"),
+        reference_percentile=inputs.read("road.reference_percentile"), contact=road_contact["contact"],
+        poisson=road_contact.get("poisson", DEFAULT_POISSON))
+    return simulate_rolling(inputs["tread"].pattern, inputs["footprint"], inputs["road"], inputs.read("operating.load"),
+                            inputs["speed"]["speed"], compound=inputs.read("compound"), options=options,
+                            previous=inputs.previous, texture=inputs["contact"],
+                            **inputs.read("operating.run_length"))
+
+
+def _run(inputs):
+    roll, speed = inputs["roll"], inputs.read("operating.speed")
+    return roll if roll.kinematics.speed == speed else roll.at_speed(speed)
+
+
+def _response(inputs):
+    from .response.response import Radiation, belt_response
+
+    belt, pattern = inputs.read("belt"), inputs["tread"].pattern
     try:
-        return contact_subdivision(pattern.dx, pattern.dy, road.contact_element_size)
+        return belt_response(inputs["run"].result, belt.parameters(pattern.circumferential_length, pattern.width),
+                             belt.mode_cutoff, belt.upper_frequency, lateral=belt.point_lateral,
+                             radiation=Radiation(belt.radiation_length, belt.radiation_efficiency, belt.horn_gain_db),
+                             max_circumferential_order=belt.max_circumferential_order,
+                             max_lateral_order=belt.max_lateral_order, rotation=belt.rotation)
     except TreadexError as exc:
-        raise TreadexError(f"road.{exc}") from None
+        message = str(exc)
+        raise TreadexError(message if message.startswith(("belt.", "footprint")) else f"belt: {message}") from None
 
 
-def _plain(value):
-    return {f.name: getattr(value, f.name) for f in dataclasses.fields(value)}
+def _mechanics(inputs):
+    from .mechanics.fe_dynamic import tread_frf
+    from .mechanics.fe_static import rib_analysis, single_block
+
+    mechanics = inputs.read("mechanics")
+    with captured(record=True) as caught:
+        warnings.simplefilter("always")
+        section = mechanics.section
+        single = single_block(section, element_size=mechanics.element_size, field=True)
+        rib = rib_analysis(section, element_size=mechanics.element_size, field=True)
+        frf = tread_frf(section, steps=mechanics.steps, upper_frequency=mechanics.upper_frequency)
+    notes = tuple(sorted({str(w.message).splitlines()[0] for w in caught}))
+    return MechanicsSolution(section=section, single=single, rib=rib, frf=frf, notes=notes)
 
 
-def _check_width(footprint, pattern):
-    if footprint.width > pattern.width * (1 + 1e-9):
-        raise TreadexError(
-            f"footprint.width: {footprint.width / MILLIMETRE:g} mm is wider than the tread "
-            f"({pattern.width / MILLIMETRE:g} mm)"
-        )
+def _contact_comparison(inputs):
+    """Both models' R where the patch first stands on the road (start row 0), at p0 = F_t / A_c.
+
+    The bedding's h_ref is the percentile of the heights under this patch (a Winkler
+    run takes it over its whole road strip).
+    """
+    from .road.comparison import compare_contact_models
+
+    progress = inputs.progress
+    report = None if progress is None else (
+        lambda iterations: progress(None, f"half-space under the patch: {iterations} iterations"))
+    return compare_contact_models(inputs["footprint"], inputs["road"], inputs["pressure"]["p0"],
+                                  inputs.read("compound.modulus"), inputs.read("compound.depth"),
+                                  inputs.read("road.stiffness"),
+                                  inputs.read("road.reference_percentile"), inputs.read("road.poisson"),
+                                  contact_road=inputs["contact road"], progress=report)
+
+
+def _pitch_comparison(inputs):
+    from .pitch import PitchComparison, apply_sequence, design_sequence, rules_of
+    from .tread.pitch_design import analyse
+
+    design, sequence = inputs.read("design"), inputs.arguments["sequence"]
+    orders = inputs.arguments.get("orders")
+    orders = None if orders is None else tuple(orders)
+    after = apply_sequence(design, sequence)
+    ratios = rules_of(design).ratios
+    return PitchComparison(before=simulate(design, cache=inputs.cache, warn=False),
+                           after=simulate(after, cache=inputs.cache, warn=False),
+                           analysis_before=analyse(design_sequence(design), ratios, orders),
+                           analysis_after=analyse(after.tread.pitch_sequence, ratios, orders))
+
+
+def _declare(*stages):
+    declared = {}
+    for stage in stages:
+        missing = [t for t in stage.takes if t not in declared]
+        if missing:  # the declarations run in the pipeline's order: a stage takes only what comes before it
+            raise TypeError(f"stage {stage.name} takes {missing}, declared after it")
+        declared[stage.name] = stage
+    return declared
+
+
+#: The stages of a design, in the pipeline's order: what each reads and takes (see the module's docstring).
+STAGES = _declare(
+    Stage("tread", _tread, reads=("tread",), identity=_library_image),
+    Stage("grid", _grid, reads=("footprint.width",), takes=("tread",), by_value=True),
+    Stage("footprint", _footprint, reads=("footprint",), takes=("grid",)),
+    Stage("speed", _speed, reads=("operating.speed", "operating.run_length"), by_value=True, keyed_on=_speed_key),
+    Stage("extent", _extent, reads=("operating.run_length",), takes=("tread", "footprint", "speed"), by_value=True),
+    Stage("contact grid", _contact_grid, reads=("road.contact", "road.contact_element_size"), takes=("grid",),
+          by_value=True),
+    Stage("contact road", _contact_road, reads=("road.relevant",), takes=("extent", "contact grid")),
+    Stage("road", _road, takes=("contact road", "contact grid")),
+    Stage("pressure", _pressure, reads=("operating.load",), takes=("footprint",), by_value=True),
+    Stage("contact", _contact, reads=("road.contact_settings", "compound.modulus"),
+          takes=("contact road", "contact grid", "pressure"), record=False),  # it warns of nothing: errors only
+    Stage("roll", _roll, reads=("analysis", "operating.start_row", "operating.load", "operating.run_length", "compound",
+                                "road.stiffness", "road.reference_percentile", "road.contact_settings"),
+          takes=("tread", "footprint", "road", "extent", "contact", "speed"),
+          reuse=("tread", "footprint", "extent", "analysis", "operating.start_row")),
+    Stage("run", _run, reads=("operating.speed",), takes=("roll",)),
+    Stage("response", _response, reads=("belt",), takes=("tread", "run"), record=False),
+    Stage("mechanics", _mechanics, reads=("mechanics",), record=False),  # its solution carries its notes
+    Stage("contact comparison", _contact_comparison,
+          reads=("compound.modulus", "compound.depth", "road.stiffness", "road.reference_percentile", "road.poisson"),
+          takes=("footprint", "road", "contact road", "pressure"), record=False),
+    Stage("pitch comparison", _pitch_comparison, reads=("design",), record=False),
+)
 
 
 def rolling_options(design):
@@ -323,7 +503,7 @@ def rolling_options(design):
     )
 
 
-# --------------------------------------------------------------------------- the stages, uncached
+# --------------------------------------------------------------------------- the builds, uncached
 def build_tread(tread):
     """The :class:`~core.tread.pipeline.TreadImageResult` of a :class:`~core.design.TreadDesign`."""
     from .tread.library import pattern_metadata
@@ -429,26 +609,3 @@ class MechanicsSolution:
     rib: object
     frf: object
     notes: tuple = ()
-
-
-def solve_mechanics(mechanics, cache=None):
-    """Solve a :class:`~core.design.MechanicsDesign`: static block, rib analysis and dynamic FRF (cached).
-
-    Pure and thread-safe: the app runs it in a worker thread.
-    """
-    from .mechanics.fe_dynamic import tread_frf
-    from .mechanics.fe_static import rib_analysis, single_block
-
-    cache = RESULTS if cache is None else cache
-
-    def solve():
-        with captured(record=True) as caught:
-            warnings.simplefilter("always")
-            section = mechanics.section
-            single = single_block(section, element_size=mechanics.element_size, field=True)
-            rib = rib_analysis(section, element_size=mechanics.element_size, field=True)
-            frf = tread_frf(section, steps=mechanics.steps, upper_frequency=mechanics.upper_frequency)
-        notes = tuple(sorted({str(w.message).splitlines()[0] for w in caught}))
-        return MechanicsSolution(section=section, single=single, rib=rib, frf=frf, notes=notes)
-
-    return cache.get("mechanics:" + canonical_digest(mechanics.to_dict(embed=False)), solve)

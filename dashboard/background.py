@@ -1,68 +1,94 @@
-"""A long computation of a tab (a pitch search, a sweep) in a thread of the server, polled by its session.
+"""The session's job runner: core's :class:`~core.jobs.JobRunner`, its jobs drawn on the session's own thread.
 
-The thread writes its progress into a plain dict; a periodic callback of the session
-reads it and draws (Bokeh models may only change on the session's own thread), so the
-page never waits. *Cancel* sets an event the computation checks between its steps.
-Without a served session (a script, a test) the computation runs to its end before
-:meth:`BackgroundJob.start` returns, and its result is drawn once.
+Every long computation of the app (a half-space design's simulation, the contact
+comparison, the belt response, the FE solve in its child process, the pitch search,
+the sweep) is one :class:`core.jobs.Job`, submitted here. The job runs in a thread
+of the server and writes its progress into itself; a periodic callback of the
+session reads it and calls the submitter's ``progress`` and, once the job has
+ended, ``done`` (Bokeh models may only change on the session's own thread), so the
+page never waits. Without a served session (a script, a test) the job runs to its
+end before :meth:`SessionRunner.submit` returns, and ``done`` is called once.
 """
 
-import threading
+import logging
 
 import panel as pn
 
-from core.errors import TreadexError
+from core.jobs import JobRunner
 
 #: How often a session looks at a running job's progress [ms].
 POLL_MS = 250
 
 
-def record_outcome(outcome, compute, what):
-    """Run ``compute()`` (in a job's thread) into ``outcome``: its value as ``"result"``, or a failure's one-line
-    message as ``"error"`` (a TreadexError's own; any other error named after ``what``), then ``"done"``.
+class SessionRunner:
+    """One session's jobs: started by core's runner, polled on the session's thread, dropped when it ends.
 
-    No error is lost in the thread: the session's poll reads the outcome and says it.
+    Parameters
+    ----------
+    log : logging.Logger, optional
+        Where the jobs say what their child processes do (default the app's log).
     """
-    try:
-        outcome["result"] = compute()
-    except TreadexError as exc:
-        outcome["error"] = str(exc).splitlines()[0]
-    except Exception as exc:  # noqa: BLE001 - said, not lost in the thread
-        outcome["error"] = f"{what}: {type(exc).__name__}: {exc}"
-    finally:
-        outcome["done"] = True
 
+    def __init__(self, log=None):
+        self._runner = JobRunner(log=log or logging.getLogger("treadex.app.jobs"))
+        self._polls = {}  # job → its periodic callback
 
-class BackgroundJob:
-    """One computation at a time: its thread, its cancel event and the session's poll of it."""
+    def job(self, name, compute):
+        """A :class:`~core.jobs.Job` of ``compute(job)``, not started: hold it (to cancel it), then :meth:`start` it."""
+        return self._runner.job(name, compute)
 
-    def __init__(self, name):
-        self.name = name
-        self.cancelled = threading.Event()
-        self._poll = None
+    def submit(self, name, compute, progress=None, done=None):
+        """Start a job of ``compute(job)`` (:meth:`start`); the job."""
+        return self.start(self.job(name, compute), progress, done)
 
-    def start(self, work, tick):
-        """Run ``work()`` in a thread and call ``tick()`` on the session every :data:`POLL_MS` until :meth:`done`."""
-        self.cancelled.clear()
-        thread = threading.Thread(target=work, daemon=True, name=self.name)
-        thread.start()
-        if pn.state.curdoc is not None and pn.state.curdoc.session_context is not None:
-            self._poll = pn.state.add_periodic_callback(tick, period=POLL_MS)
+    def start(self, job, progress=None, done=None):
+        """Run ``job``; ``progress(job)`` on every poll while it runs, ``done(job)`` once it has ended.
+
+        Returns the job (served: at once; unserved: ended).
+        """
+        self._runner.start(job)
+
+        def tick():
+            if job not in self._polls and self._served():
+                return  # dropped
+            if progress is not None and not job.done:
+                progress(job)
+            if job.done:
+                self._stop(job)
+                if done is not None:
+                    done(job)
+
+        if self._served():
+            self._polls[job] = self._watch(tick)
         else:  # no server: wait here (scripts and tests)
-            thread.join()
+            job.wait()
             tick()
+        return job
 
-    @property
-    def polling(self):
-        return self._poll is not None
+    def polling(self, job):
+        """Whether ``job`` is still watched (running, and neither drawn nor dropped)."""
+        return job in self._polls
 
-    def done(self):
-        """Stop polling (the job's result has been drawn)."""
-        if self._poll is not None:
-            self._poll.stop()
-            self._poll = None
+    def drop(self, job):
+        """Cancel ``job`` and stop watching it: nothing of it is drawn (superseded, or the session is ending)."""
+        if job is not None:
+            job.cancel()
+            self._stop(job)
 
-    def cancel(self):
-        """Ask the computation to stop at its next step, and stop polling (the session is ending)."""
-        self.cancelled.set()
-        self.done()
+    def stop(self):
+        """Drop every job (the session is ending)."""
+        for job in list(self._polls):
+            self.drop(job)
+
+    def _stop(self, job):
+        poll = self._polls.pop(job, None)
+        if poll is not None:
+            poll.stop()
+
+    @staticmethod
+    def _served():
+        return pn.state.curdoc is not None and pn.state.curdoc.session_context is not None
+
+    @staticmethod
+    def _watch(tick):
+        return pn.state.add_periodic_callback(tick, period=POLL_MS)

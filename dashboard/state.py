@@ -22,7 +22,7 @@ from core.errors import TreadexError, describe
 from core.simulation import simulate
 from core.simulation import solve_mechanics as solve_section
 
-from .background import BackgroundJob
+from .background import SessionRunner
 from .settings import (
     HIDDEN,
     BeltSettings,
@@ -43,10 +43,6 @@ KEPT_ON_NEW_PATTERN = ("element_size", "rib_factor_law", "it_threshold", "cleanu
 def first_line(error):
     """The one-line message of an error."""
     return str(error).splitlines()[0] if str(error) else type(error).__name__
-
-
-class _Cancelled(Exception):
-    """Raised by a background solve's progress callback once the solve is cancelled or superseded."""
 
 
 def runs_in_background(design):
@@ -122,6 +118,7 @@ class AppState(param.Parameterized):
         self._pending = []
         self._showing = False
         self._warned = set()
+        self.jobs = SessionRunner()  # every long computation of the session (its tabs' too)
         self._job = None  # the background simulation of `pending`
         self._show(design)
         for settings in self.sections():
@@ -187,58 +184,43 @@ class AppState(param.Parameterized):
         return True
 
     def _simulate_in_background(self, design, source):
-        """Simulate ``design`` in a thread; its result is published on the session's own thread when done.
+        """Simulate ``design`` as a job of the session's runner; its result is published on the session's thread.
 
         Meanwhile ``pending`` holds it, the widgets show it and the results stay those of
         the design in force. Served, this returns True at once; unserved (scripts,
         tests) the job runs to its end first and this returns whether it was applied.
         """
-        job, outcome = BackgroundJob("half-space contact"), {}
+        applied = []
 
-        def progress(fraction, message):
-            if job.cancelled.is_set():
-                raise _Cancelled
-            outcome["progress"] = (fraction, message)
+        def progress(job):
+            self.param.update(progress=job.progress, progress_message=job.message or "half-space contact: starting")
 
-        def work():
-            try:
-                outcome["simulation"] = simulate(design, warn=False, progress=progress)
-            except _Cancelled:
-                pass
-            except Exception as exc:  # noqa: BLE001 - shown to the user, never lost in the thread
-                outcome["error"] = exc
-            finally:
-                outcome["done"] = True
-
-        def tick():
+        def done(job):
             if job is not self._job:  # cancelled or superseded
-                job.done()
                 return
-            fraction, message = outcome.get("progress", (0.0, "half-space contact: starting"))
-            self.param.update(progress=fraction, progress_message=message)
-            if not outcome.get("done"):
-                return
+            progress(job)
             self.stop_background()
-            if "simulation" in outcome:
-                self._publish(outcome["simulation"])
-                outcome["applied"] = True
-            elif "error" in outcome:
-                error = outcome["error"]
+            if job.status == "done":
+                self._publish(job.result)
+                applied.append(True)
+            elif job.status == "failed":
+                error = job.exception
                 if not isinstance(error, TreadexError):
                     error = f"half-space contact: the solve failed ({type(error).__name__}: {first_line(error)})"
                 self._refuse(error, prefix=f"{source}: " if source else "")
 
-        self._job = job
         self.param.update(pending=design, busy=True, progress=0.0, progress_message="half-space contact: starting")
         self._show(design)
-        job.start(work, tick)
-        return outcome.get("applied", self._job is job)
+        job = self._job = self.jobs.job("half-space contact",
+                                        lambda job: simulate(design, warn=False, progress=job.report))
+        self.jobs.start(job, progress=progress, done=done)
+        return bool(applied) or self._job is job
 
     def stop_background(self):
         """End the background simulation, if any (its thread stops at its next progress report)."""
         job, self._job = self._job, None
         if job is not None:
-            job.cancel()
+            self.jobs.drop(job)
             self.param.update(pending=None, busy=False, progress=0.0, progress_message="")
 
     def cancel_solve(self):

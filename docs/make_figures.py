@@ -82,7 +82,8 @@ def pitch_design():
 
 def pitch_comparison(design, seed=1, iterations=1500):
     """The design's sequence and the one ``optimise`` finds under a max run of 4, both rolled."""
-    from core.pitch import compare_sequences, rules_of
+    from core.pitch import rules_of
+    from core.simulation import compare_sequences
     from core.tread.pitch_search import optimise
 
     result = optimise(rules_of(design, max_run=4), seed=seed, restarts=2, iterations=iterations)

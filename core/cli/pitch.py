@@ -194,7 +194,8 @@ def run_optimise(args):
                       workers=args.workers, scheduler=args.scheduler)
     summary = {**result.summary(), "rules": rules.describe()}
     if args.out is not None:
-        from ..pitch import apply_sequence, compare_sequences
+        from ..pitch import apply_sequence
+        from ..simulation import compare_sequences
 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # the runs' notes, printed below

@@ -21,7 +21,7 @@ __getattr__, __dir__, __all__ = _lazy.attach(
                     "texture_statistics"],
         "pressure": ["RoadPressure", "bedding_stiffness", "patch_road_pressure", "road_pressure",
                      "texture_excitation", "texture_pressure"],
-        "comparison": ["ContactComparison", "compare_contact_models", "design_contact_comparison"],
+        "comparison": ["ContactComparison", "compare_contact_models"],
         "halfspace": ["HalfspaceContact", "HalfspacePressure", "effective_modulus", "halfspace_road_pressure",
                       "nominal_pressure", "patch_halfspace_pressure", "solve_halfspace"],
     },

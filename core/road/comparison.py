@@ -1,8 +1,9 @@
 """R under the two contact models side by side: the Winkler bedding and the elastic half-space, on one patch.
 
 :func:`compare_contact_models` places a footprint on a road and computes the
-texture pressure R both ways at one nominal pressure p0; :func:`design_contact_comparison`
-does it for a design's own footprint and road (the app's side-by-side view), and
+texture pressure R both ways at one nominal pressure p0; the ``contact comparison``
+stage of :mod:`core.simulation` (:attr:`core.simulation.Simulation.contact_comparison`)
+calls it for a design's own footprint and road (the app's side-by-side view), and
 ``treadex road --contact halfspace`` reports the same figures
 (:meth:`ContactComparison.figures`). The figures of each model:
 
@@ -21,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import TextureOverloadError
-from .halfspace import DEFAULT_POISSON, nominal_pressure, patch_halfspace_pressure
+from .halfspace import DEFAULT_POISSON, patch_halfspace_pressure
 from .pressure import DEFAULT_PERCENTILE, patch_road_pressure, texture_excitation
 
 
@@ -155,44 +156,3 @@ def compare_contact_models(footprint, road, pressure, modulus, depth, stiffness=
                                          pressure, modulus, poisson, progress=progress)
     return ContactComparison(footprint=footprint, winkler=winkler, halfspace=halfspace,
                              nominal_pressure=float(pressure), winkler_s=winkler_s)
-
-
-def design_contact_comparison(simulation, progress=None, cache=None):
-    """Both models' R where a simulated design's patch first stands on its road (start row 0).
-
-    The design's own footprint, road (on its contact grid where the design rolls
-    with the half-space on a finer ``road.contact_element_size``), compound, bedding
-    and Poisson's ratio, whichever contact model the design rolls with; p0 = F_t / A_c.
-    The bedding's h_ref is the percentile of the heights under this patch (a Winkler
-    run takes it over its whole road strip). The comparison is cached on what it
-    reads (not the speed, say).
-
-    Parameters
-    ----------
-    simulation : core.simulation.Simulation
-        A simulated design.
-    progress : callable, optional
-        ``progress(iterations)`` during the half-space solve.
-    cache : core.cache.ResultCache, optional
-        Where it is kept (default the process's shared cache).
-
-    Returns
-    -------
-    ContactComparison
-    """
-    from ..cache import RESULTS
-    from .._settings import canonical_digest
-
-    design = simulation.design
-    footprint, compound, road = simulation.footprint, design.compound, simulation.road
-    contact = simulation.contact_road if simulation.contact_road is not None else road
-    key = canonical_digest({
-        "road": design.road.to_dict(embed=False), "footprint": design.footprint.to_dict(embed=False),
-        "grid": [road.dx, road.dy, contact.dx, contact.dy], "extent": [road.length, road.width],
-        "load": design.operating.load, "modulus": compound.modulus, "depth": compound.depth,
-    })
-    cache = RESULTS if cache is None else cache
-    return cache.get("contact-comparison:" + key, lambda: compare_contact_models(
-        footprint, road, nominal_pressure(design.operating.load, footprint), compound.modulus, compound.depth,
-        design.road.stiffness, design.road.reference_percentile, design.road.poisson, contact_road=contact,
-        progress=progress))

@@ -1,10 +1,10 @@
 """R under both contact models side by side, where the run starts on the current road (part of the Footprint tab).
 
-The half-space patch solve takes a second or more, so it runs on request, in a
-thread (:class:`~dashboard.background.BackgroundJob`), through the one core function
-:func:`core.road.comparison.design_contact_comparison`; the figures are those
-``treadex road --contact halfspace --json`` prints. A new design that changes what
-the comparison reads clears it.
+The half-space patch solve takes a second or more, so it runs on request, as a job
+of the session's runner (:mod:`dashboard.background`): the design's ``contact
+comparison`` stage (:attr:`core.simulation.Simulation.contact_comparison`); the
+figures are those ``treadex road --contact halfspace --json`` prints. A new design
+whose stage key differs (what the comparison reads changed) clears it.
 """
 
 import numpy as np
@@ -13,12 +13,8 @@ import panel as pn
 import param
 from panel.viewable import Viewer
 
-from core.errors import TreadexError
-from core.road.comparison import design_contact_comparison
-
 from .. import plots
 from .. import units as du
-from ..background import BackgroundJob, record_outcome
 
 #: Frame height and largest width of each R map [px]: two side by side in a 1366 px window.
 MAP_HEIGHT, MAP_WIDTH = 240, 300
@@ -33,9 +29,8 @@ class ContactView(Viewer):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
-        self.job = BackgroundJob("contact comparison")
-        self._outcome = {}
-        self._design = self._extent = None  # the design compared and its road's extent and grid
+        self.job = None  # the comparison being computed (a core.jobs.Job)
+        self._design = self._key = None  # the design compared and its stage's key
         self.button = pn.widgets.Button(label="Compare the contact models", color="primary",
                                         css_classes=["w-contact-compare"], width=260)
         self.button.on_click(lambda event: self.start())
@@ -56,53 +51,43 @@ class ContactView(Viewer):
                 "nominal pressure F/A. The half-space solve takes a second or more.")
 
     def start(self):
-        """Solve the comparison of the design in force in a thread; False if one is running."""
+        """Compute the comparison of the design in force as a job; False if one is running."""
         simulation = self.state.simulation
-        if simulation is None or self.job.polling:
+        jobs = self.state.jobs
+        if simulation is None or (self.job is not None and jobs.polling(self.job)):
             return False
-        self._outcome = outcome = {}
         self.button.disabled = True
         self.status.object = "Solving the half-space under the patch…"
 
-        def progress(iterations):
-            if self.job.cancelled.is_set():
-                raise TreadexError("contact comparison: cancelled")
-            outcome["iterations"] = iterations
+        def progress(job):
+            message = job.message or "half-space under the patch…"
+            self.status.object = f"Solving the {message}"
 
-        def work():
-            record_outcome(outcome, lambda: design_contact_comparison(simulation, progress=progress),
-                           "contact comparison")
-
-        self.job.start(work, lambda: self._report(outcome, simulation))
+        self.job = jobs.job("contact comparison",
+                            lambda job: simulation.stage("contact comparison", progress=job.report))
+        jobs.start(self.job, progress=progress, done=lambda job: self._finished(job, simulation))
         return True
 
-    def _report(self, outcome, simulation):
-        if outcome is not self._outcome:  # a cleared or newer comparison
-            self.job.done()
+    def _finished(self, job, simulation):
+        if job is not self.job:  # a newer comparison
             return
-        if not outcome.get("done"):
-            self.status.object = f"Solving the half-space under the patch… {outcome.get('iterations', 0)} iterations"
-            return
-        self.job.done()
         self.button.disabled = False
-        if "error" in outcome:
+        if job.status != "done":
             self.status.object = "The comparison failed; the design is unchanged."
-            self.state.reject(outcome["error"])
+            if job.error is not None:
+                self.state.reject(job.error)
             return
-        self._design, self._extent = simulation.design, _extent(simulation)
-        self.comparison = outcome["result"]
+        self._design, self._key = simulation.design, simulation.key("contact comparison")
+        self.comparison = job.result
         self._draw()
 
     def _new_design(self, event):
-        """Clear a comparison the new design would change (what the comparison reads, as its cache key)."""
+        """Clear a comparison the new design would change (its stage's key: what the comparison reads)."""
         if self.comparison is None or event.new is None:
             return
-        old, new = self._design, event.new.design
-        if (old.road, old.footprint, old.compound, old.operating.load, self._extent) != (
-                new.road, new.footprint, new.compound, new.operating.load, _extent(event.new)):
-            self._outcome = {}
-            self.job.cancel()
-            self.comparison, self._design = None, None
+        if event.new.key("contact comparison") != self._key:
+            self.state.jobs.drop(self.job)
+            self.job, self.comparison, self._design, self._key = None, None, None, None
             self.button.disabled = False
             self.status.object = self._prompt()
             self.maps.visible = self.table.visible = False
@@ -131,15 +116,10 @@ class ContactView(Viewer):
 
     def cancel(self):
         """Stop a running comparison (the session is ending)."""
-        self.job.cancel()
+        self.state.jobs.drop(self.job)
 
     def __panel__(self):
         return self._layout
-
-
-def _extent(simulation):
-    road = simulation.road
-    return road.length, road.width, road.dx, road.dy
 
 
 def figures_frame(comparison, load, units):

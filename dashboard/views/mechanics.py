@@ -1,32 +1,23 @@
-"""The Tread mechanics tab: the plane-strain FE tread section (issue 7), solved by the core and cached.
+"""The Tread mechanics tab: the plane-strain FE tread section (issue 7), the core's ``mechanics`` stage drawn.
 
-:func:`core.simulation.solve_mechanics` solves the design's ``mechanics`` section; its
-result is kept in the process's shared cache, so a second session's solve of the same
-section is a cache hit. A solve that is not cached runs in a child process (spawned,
-so it imports the core only): the core has no point at which a solve could stop, and
-a process can be stopped — :meth:`MechanicsView.cancel`, which the app calls when the
-session ends. It also leaves the server's interpreter free for the other sessions
-while it runs (docs/performance.md).
+:func:`core.simulation.solve_mechanics` solves the design's ``mechanics`` section
+through the shared cache, so a second session's solve of the same section is a cache
+hit. The solve is a job of the session's runner (:mod:`dashboard.background`); one
+that is not cached is built in a child process (:meth:`core.jobs.Job.in_child`:
+spawned, so it imports the core only), because the core has no point at which a
+solve could stop and a process can be stopped: :meth:`MechanicsView.cancel`, which
+the app calls when the session ends. It also leaves the server's interpreter free
+for the other sessions while it runs (docs/performance.md).
 """
-
-import asyncio
-import logging
-import multiprocessing
-import threading
 
 import panel as pn
 
-from core.cache import RESULTS
-from core.errors import TreadexError
 from core.simulation import solve_mechanics
 
 from .. import plots
 from ..forms import SettingsForm
 from ..literal import markdown_text
 from .base import TabView
-
-#: The app's logger (dashboard/app.py sets its level when a served session starts).
-log = logging.getLogger("treadex.app.mechanics")
 
 
 class MechanicsView(TabView):
@@ -46,42 +37,43 @@ class MechanicsView(TabView):
         self._layout = pn.Row(pn.Column("### Section", inputs, advanced, pn.Row(self.solve_button, self.progress),
                                         width=300),
                               self._plots, sizing_mode="stretch_width")
-        self._cancel = None  # the threading.Event of the last solve started
+        self._job = None  # the last solve started (a core.jobs.Job)
         self._follow(state)
         self.param.watch(lambda *events: self._draw(), ["mechanics_result", "units"])  # while shown (see TabView)
         self._draw()  # a section solved before this view was built
 
-    async def _clicked(self, event):
-        await self.solve()
+    def _clicked(self, event):
+        self.solve()
 
-    async def solve(self):
-        """Solve the design's section (a child process if not cached; the page stays live) with a progress indicator.
+    def solve(self):
+        """Solve the design's section as a job (a child process if not cached; the page stays live).
 
-        Returns True when a result was published, False when the section was refused
-        or the solve was cancelled.
+        Returns True when a result was published by the time it returns (unserved),
+        False when the section was refused or the solve still runs.
         """
+        if self._job is not None and self.state.jobs.polling(self._job):
+            return False
+        mechanics = self.state.design.mechanics
         self.progress.param.update(visible=True, active=True)
         self.solve_button.disabled = True
         self._plots.loading = True
-        cancel = self._cancel = threading.Event()
-        try:
-            result = await asyncio.to_thread(solve_elsewhere, self.state.design.mechanics, cancel)
-        except SolveCancelled:
-            return False  # the session has ended: nothing to show it on
-        except TreadexError as exc:
-            self.state.reject(str(exc).splitlines()[0])
-            return False
-        finally:
+
+        def done(job):
             self._plots.loading = False
             self.solve_button.disabled = False
             self.progress.param.update(visible=False, active=False)
-        self.state.apply_mechanics(result)
-        return True
+            if job.status == "done":
+                self.state.apply_mechanics(job.result)
+            elif job.status == "failed":
+                self.state.reject(job.error)
+
+        self._job = self.state.jobs.job("FE solve", lambda job: solve_mechanics(mechanics, elsewhere=job.in_child))
+        self.state.jobs.start(self._job, done=done)
+        return self._job.status == "done"
 
     def cancel(self):
         """Stop the solve this view started, if it still runs (its child process is ended)."""
-        if self._cancel is not None:
-            self._cancel.set()
+        self.state.jobs.drop(self._job)
 
     def _draw(self):
         result = self.mechanics_result
@@ -108,35 +100,3 @@ class MechanicsView(TabView):
 
     def __panel__(self):
         return self._layout
-
-
-class SolveCancelled(Exception):
-    """A solve stopped by :meth:`MechanicsView.cancel` before it ended."""
-
-
-def solve_elsewhere(mechanics, cancel):
-    """:func:`core.simulation.solve_mechanics` of ``mechanics`` through the shared cache, built in a child process.
-
-    A cached section returns at once (no process). Otherwise the core's own
-    ``solve_mechanics`` runs in a spawned child, and the cache keeps what it returns
-    under the core's key, so concurrent sessions asking for the same section wait for
-    this one solve. When ``cancel`` (a :class:`threading.Event`) is set first, the child
-    is terminated, nothing is cached and :class:`SolveCancelled` is raised (a session
-    waiting for the same section then solves it itself).
-    """
-
-    class BuiltInChild:  # the cache interface solve_mechanics calls, with the build moved to a child
-        def get(self, key, build):
-            return RESULTS.get(key, solve_in_child)
-
-    def solve_in_child():
-        with multiprocessing.get_context("spawn").Pool(1) as pool:  # leaving the block terminates the child
-            pending = pool.apply_async(solve_mechanics, (mechanics,))
-            log.info("FE solve started in a child process")
-            while not pending.ready():
-                if cancel.wait(0.1):
-                    log.info("FE solve cancelled: its child process is ended")
-                    raise SolveCancelled("FE solve cancelled")
-            return pending.get()
-
-    return solve_mechanics(mechanics, cache=BuiltInChild())

@@ -1,11 +1,12 @@
 """The Pitches tab: the design's sequence, its order and modulation spectra, a search, and before/after.
 
-The search (:mod:`core.tread.pitch_search`) runs in a thread of the server, one
-restart after another, and reports its best objective every 50 iterations to a
-periodic callback of the session, which draws the progress; *Cancel* stops it
-at the next report. *Apply to design* makes the best sequence the design's
-(through the state's one guarded path) and overlays the zone-force spectra and
-1/3-octave levels of the design before and after.
+The search (:func:`core.pitch.search_sequence`) is a job of the session's runner
+(:mod:`dashboard.background`): one restart after another, it reports its best
+objective every 50 iterations, and a periodic callback of the session draws the
+progress; *Cancel* stops it at the next report, with the best of what it ran.
+*Apply to design* makes the best sequence the design's (through the state's one
+guarded path) and overlays the zone-force spectra and 1/3-octave levels of the
+design before and after.
 """
 
 
@@ -16,14 +17,12 @@ import param
 
 from core import spectra
 from core.errors import TreadexError
-from core.pitch import design_sequence, rules_of
-from core.tread.pitch_constraints import ENUMERATION_LIMIT, sequence_count
-from core.tread.pitch_design import analyse, decode, tonal_orders
-from core.tread.pitch_search import Objective, exhaustive_search, tabu_search
+from core.pitch import design_sequence, rules_of, search_sequence
+from core.tread.pitch_design import analyse, tonal_orders
+from core.tread.pitch_search import Objective
 
 from .. import units as du
 from ..literal import markdown_text
-from ..background import BackgroundJob
 from .base import TabView
 
 #: Colour (and its name, for the strip's title) of each pitch size, in ascending order of ratio.
@@ -74,9 +73,7 @@ class PitchView(TabView):
         self.state = state
         self.form = PitchRulesForm()
         self._follow(state)
-        self._progress = {}
-        self.job = BackgroundJob("treadex-pitch-search")
-        self._sizes = ""
+        self.job = None  # the search running (a core.jobs.Job)
         self._analysed = (None, None)  # (design, its analysis)
         self.optimise_button = pn.widgets.Button(label="Optimise", color="primary", css_classes=["w-pitch-optimise"])
         self.cancel_button = pn.widgets.Button(label="Cancel", disabled=True, css_classes=["w-pitch-cancel"])
@@ -85,7 +82,7 @@ class PitchView(TabView):
         self.optimise_button.on_click(lambda event: self.optimise())
         self.param.watch(lambda event: self._enable(), "design")
         self._enable()
-        self.cancel_button.on_click(lambda event: self.job.cancelled.set())
+        self.cancel_button.on_click(lambda event: self.job is not None and self.job.cancel())
         self.apply_button.on_click(lambda event: self.apply())
         self.bar = pn.indicators.Progress(value=0, max=1, sizing_mode="stretch_width", bar_color="primary")
         self.live = pn.pane.Markdown("", css_classes=["w-pitch-live"], sizing_mode="stretch_width")
@@ -207,7 +204,7 @@ class PitchView(TabView):
 
     # ------------------------------------------------------------------ the search
     def optimise(self):
-        """Start a search of the design's sequence under the form's rules (in a thread; progress drawn here)."""
+        """Start a search of the design's sequence under the form's rules (a job; its progress drawn here)."""
         if self.searching:
             return False
         try:
@@ -216,60 +213,38 @@ class PitchView(TabView):
         except TreadexError as exc:
             return self.state.reject(f"pitch: {exc}")
         restarts, iterations, seed = self.form.restarts, self.form.iterations, self.form.seed
-        self._sizes = rules.sizes
-        self._progress = {"done": 0, "total": restarts * iterations, "best": None, "live": None, "sequence": None,
-                          "error": None, "finished": False}
         self.searching, self.best_sequence = True, ""
         self.optimise_button.disabled, self.cancel_button.disabled, self.apply_button.disabled = True, False, True
         self.bar.max, self.bar.value = restarts * iterations, 0
-        exact = sequence_count(rules) <= ENUMERATION_LIMIT
-        self.job.start(lambda: self._search(rules, objective, restarts, iterations, seed, exact), self._report)
+
+        def search(job):
+            def progress(done, total, best):
+                job.update(done / total, done=done, best=best)  # a cancel stops the search with its best so far
+                return job.stopping()
+
+            return search_sequence(rules, objective, restarts, iterations, seed, progress=progress)
+
+        self.job = self.state.jobs.job("pitch search", search)
+        self.state.jobs.start(self.job, progress=self._report, done=self._finished)
         return True
 
-    def _search(self, rules, objective, restarts, iterations, seed, exact):
-        progress = self._progress
-        try:
-            if exact:
-                codes, value, _ = exhaustive_search(rules, objective)
-                progress.update(best=value, sequence=codes, done=progress["total"])
-                return
-            for restart in range(restarts):
-                def report(iteration, best, restart=restart):
-                    progress["done"] = restart * iterations + iteration
-                    if progress["live"] is None or best < progress["live"]:
-                        progress["live"] = best
-                    return self.job.cancelled.is_set()
-
-                codes, value, _, _ = tabu_search(rules, objective, seed, restart, iterations, progress=report)
-                if progress["best"] is None or value < progress["best"] - 1e-15:
-                    progress.update(best=value, sequence=codes)
-                progress["done"] = (restart + 1) * iterations
-                if self.job.cancelled.is_set():
-                    break
-        except TreadexError as exc:
-            progress["error"] = str(exc)
-        finally:
-            progress["finished"] = True
-
-    def _report(self):
-        progress = self._progress
-        self.bar.value = min(int(progress["done"]), self.bar.max)
-        found = [value for value in (progress["best"], progress["live"]) if value is not None]
-        if found:  # the best of the finished restarts and of the one running
-            best = min(found)
-            cancelled = " (cancelled)" if self.job.cancelled.is_set() else ""
+    def _report(self, job):
+        self.bar.value = min(int(job.detail.get("done", 0)), self.bar.max)
+        best = job.detail.get("best")
+        if best is not None:  # the best of the finished restarts and of the one running
+            cancelled = " (cancelled)" if job.stopping() else ""
             self.live.object = f"Best objective **{best:.4f}**{cancelled}"
-        if not progress["finished"]:
-            return
-        self.job.done()
+
+    def _finished(self, job):
+        self._report(job)
         self.searching = False
         self.cancel_button.disabled = True
         self._enable()
-        if progress["error"] is not None:
-            self.state.reject(f"pitch: {progress['error']}")
+        if job.status == "failed":
+            self.state.reject(f"pitch: {job.error}")
             return
-        if progress["sequence"] is not None:
-            self.best_sequence = decode(progress["sequence"], self._sizes)
+        if job.status == "done":
+            self.best_sequence = job.result.sequence
             self.live.object += f"<br><code>{markdown_text(self.best_sequence)}</code>"
             self.apply_button.disabled = False
 
@@ -286,7 +261,7 @@ class PitchView(TabView):
 
     def cancel(self):
         """Stop a running search (the session is ending)."""
-        self.job.cancel()
+        self.state.jobs.drop(self.job)
 
     def __panel__(self):
         return self._layout

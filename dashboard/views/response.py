@@ -1,11 +1,12 @@
 """The Tire response tab: the treadless tire's belt (Kropp's plate, or the ring) driven by the design's roll.
 
-:func:`core.simulation.respond` gives the belt's response to the design in force,
-cached on its key; it takes about a second, so it runs in a thread
-(:class:`~dashboard.background.BackgroundJob`) when the tab shows a design it has
-not drawn. The tab shows the belt's dispersion curves with the modes the tread
-drives, the modal excitation on the same frequency axis, the radial velocity at
-the patch (spectrum and 1/3-octave levels), the spindle force and
+The design's ``response`` stage (:attr:`core.simulation.Simulation.response`, cached
+on the belt, the run and the tread) gives the belt's response to the design in force;
+it takes about a second, so it runs as a job of the session's runner
+(:mod:`dashboard.background`) when the tab shows a design it has not drawn. The tab
+shows the belt's dispersion curves with the modes the tread drives, the modal
+excitation on the same frequency axis, the radial velocity at the patch (spectrum
+and 1/3-octave levels), the spindle force and
 :func:`core.response.summary.response_summary`'s figures; the belt's settings sit
 in a card. The levels are those of an uncalibrated belt (docs/response.md):
 compare treads on one belt, not absolute values.
@@ -18,9 +19,7 @@ import param
 
 from core.response.belt import natural_frequency
 from core.response.summary import response_summary
-from core.simulation import respond
 
-from ..background import BackgroundJob, record_outcome
 from ..forms import SettingsForm
 from ..literal import markdown_text
 from .base import TabView
@@ -39,8 +38,8 @@ class ResponseView(TabView):
         super().__init__(**params)
         self.state = state
         self._follow(state)
-        self.job = BackgroundJob("belt response")
-        self._outcome = {}
+        self.job = None  # the response being computed (a core.jobs.Job)
+        self._computing = None  # the design key of that job
         self._drawn_key = None  # the design key of the response drawn
         belt = state.belt
         settings = pn.Column(
@@ -67,44 +66,37 @@ class ResponseView(TabView):
 
     # ------------------------------------------------------------------ the computation
     def _start(self):
-        """Compute the response of the design shown, in a thread, unless it is drawn or being computed."""
+        """Compute the response of the design shown, as a job, unless it is drawn or being computed."""
         simulation = self.simulation
         if not self.shown or simulation is None:
             return
-        design = simulation.design
-        if design.key == self._drawn_key or self._outcome.get("key") == design.key:
+        key = simulation.design.key
+        if key == self._drawn_key or key == self._computing:
             return
-        self.job.cancel()  # a newer design supersedes the one being computed (its result is dropped)
-        self.job = BackgroundJob("belt response")
-        self._outcome = outcome = {"key": design.key}
+        jobs = self.state.jobs
+        jobs.drop(self.job)  # a newer design supersedes the one being computed (its result is dropped)
         self.status.object = "Computing the belt response…"
+        self._computing = key
+        self.job = jobs.job("belt response", lambda job: simulation.response)
+        jobs.start(self.job, done=lambda job: self._finished(job, simulation))
 
-        def work():
-            record_outcome(outcome, lambda: respond(design, warn=False), "belt response")
-
-        job = self.job
-        self.job.start(work, lambda: self._finished(job, outcome))
-
-    def _finished(self, job, outcome):
-        if outcome is not self._outcome or not outcome.get("done"):
-            if outcome is not self._outcome:
-                job.done()
+    def _finished(self, job, simulation):
+        if job is not self.job:
             return
-        job.done()
-        self._outcome = {}
-        if "error" in outcome:
+        self._computing = None
+        if job.status != "done":
             self.status.object = "The belt response failed; the last one drawn is kept."
-            self.state.reject(outcome["error"])
+            if job.error is not None:
+                self.state.reject(job.error)
             return
-        simulation, response = outcome["result"]
         self._drawn_key = simulation.design.key
         self._simulation_drawn = simulation
-        self.response = response
+        self.response = job.result
         self._draw()
 
     def cancel(self):
         """Stop a running computation (the session is ending)."""
-        self.job.cancel()
+        self.state.jobs.drop(self.job)
 
     # ------------------------------------------------------------------ drawing
     def _draw(self):

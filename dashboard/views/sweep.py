@@ -2,9 +2,9 @@
 
 The tab has two parts, *Sweep* and *Compare* (:class:`~dashboard.views.compare.CompareView`:
 the design in force against a pinned baseline). The sweep (:func:`core.sweep.run_sweep`)
-starts from the design in force when *Run* is pressed and runs in a thread of the server,
-in this process (*Workers* 1) or on a local Dask cluster of that many processes. It reports
-each finished point to a periodic callback of the session, which draws the progress;
+starts from the design in force when *Run* is pressed and is a job of the session's runner
+(:mod:`dashboard.background`), in this process (*Workers* 1) or on a local Dask cluster of
+that many processes. It reports each finished point, and a periodic callback of the session draws the progress;
 *Cancel* stops it before its next point (the points not run stay "not run"). A point that
 fails is recorded and the sweep goes on: the status line counts the failures and gives the
 first reason, and the line plot marks where they lie.
@@ -33,7 +33,6 @@ from core.sweep.metrics import DEFAULT_METRICS, RESPONSE_METRICS
 
 from .. import plots
 from ..literal import markdown_text
-from ..background import BackgroundJob
 from .base import TabView
 from .compare import CompareView
 
@@ -216,12 +215,12 @@ class SweepView(TabView):
         self.state = state
         self.form = SweepForm()
         self._follow(state)
-        self._progress = {}
-        self.job = BackgroundJob("treadex-sweep")
+        self.job = None  # the last sweep started (a core.jobs.Job)
+        self._revision, self._drawn = None, True  # the state's revision it started from; its end drawn
         self.run_button = pn.widgets.Button(label="Run", color="primary", css_classes=["w-sweep-run"])
         self.cancel_button = pn.widgets.Button(label="Cancel", disabled=True, css_classes=["w-sweep-cancel"])
         self.run_button.on_click(lambda event: self.start())
-        self.cancel_button.on_click(lambda event: self.job.cancelled.set())
+        self.cancel_button.on_click(lambda event: self.job is not None and self.job.cancel())
         self.bar = pn.indicators.Progress(value=0, max=1, sizing_mode="stretch_width", bar_color="primary")
         self.status = pn.pane.Markdown("Choose a parameter and its values, then **Run**: the design in force is "
                                        "rolled at every value.", css_classes=["w-sweep-status"],
@@ -259,8 +258,8 @@ class SweepView(TabView):
 
     def _part_shown(self):
         self.compare.shown = self.shown and self.parts.active == 1
-        if self.sweep_shown and not self.job.polling and self._progress.get("finished"):
-            self._report()  # a sweep that finished while the part was hidden
+        if self.sweep_shown and self.job is not None and self.job.done and not self._drawn:
+            self._report(self.job)  # a sweep that finished while the part was hidden
 
     # ------------------------------------------------------------------ the figures
     @staticmethod
@@ -304,52 +303,44 @@ class SweepView(TabView):
             return self.state.reject(str(exc))
         spectra = any(axis.path == "operating.speed" for axis in axes)
         total = int(np.prod([len(axis) for axis in axes]))
-        self._progress = {"done": 0, "total": total, "dataset": None, "error": None, "finished": False,
-                          "revision": self.state.revision}
+        self._revision, self._drawn = self.state.revision, False
         self.running = True
         self.run_button.disabled, self.cancel_button.disabled = True, False
         self.bar.max, self.bar.value = total, 0
         self.status.object = f"Running: 0 of {total} points…"
         metrics = (*DEFAULT_METRICS, *([self.metric] if self.metric in RESPONSE_METRICS else []))
-        self.job.start(lambda: self._sweep(design, axes, spectra, workers, metrics), self._report)
+
+        def sweep(job):
+            def advanced(done, total):
+                job.update(done / max(total, 1), done=done, total=total)
+
+            return run_sweep(design, axes, metrics=metrics, zone=ZONE, spectra=spectra, workers=workers,
+                             progress=advanced, cancel=job.stopping)
+
+        self.job = self.state.jobs.job("sweep", sweep)
+        self.job.update(0.0, done=0, total=total)
+        self.state.jobs.start(self.job, progress=self._report, done=self._report)
         return True
 
-    def _sweep(self, design, axes, spectra, workers, metrics=DEFAULT_METRICS):
-        progress = self._progress
-
-        def advanced(done, total):
-            progress.update(done=done, total=total)
-
-        try:
-            progress["dataset"] = run_sweep(design, axes, metrics=metrics, zone=ZONE, spectra=spectra, workers=workers,
-                                            progress=advanced, cancel=self.job.cancelled.is_set)
-        except TreadexError as exc:
-            progress["error"] = str(exc)
-        except Exception as exc:  # noqa: BLE001 - a local cluster that cannot start, say: said, not lost
-            progress["error"] = f"sweep: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
-        finally:
-            progress["finished"] = True
-
-    def _report(self):
-        """Draw the progress; once the sweep has finished, its result (a hidden part waits until it shows)."""
-        if not self.sweep_shown or self._progress.get("drawn"):
+    def _report(self, job):
+        """Draw the progress; once the sweep has ended, its result (a hidden part waits until it shows)."""
+        if job is not self.job or not self.sweep_shown or self._drawn:
             return
-        progress = self._progress
-        self.bar.max = max(1, int(progress["total"]))
-        self.bar.value = min(int(progress["done"]), self.bar.max)
-        if not progress["finished"]:
-            cancelling = " (cancelling)" if self.job.cancelled.is_set() else ""
-            self.status.object = f"Running: {progress['done']} of {progress['total']} points…{cancelling}"
+        done, total = job.detail["done"], job.detail["total"]
+        self.bar.max = max(1, int(total))
+        self.bar.value = min(int(done), self.bar.max)
+        if not job.done:
+            cancelling = " (cancelling)" if job.stopping() else ""
+            self.status.object = f"Running: {done} of {total} points…{cancelling}"
             return
-        self.job.done()
         self.running = False
-        progress["drawn"] = True
+        self._drawn = True
         self.run_button.disabled, self.cancel_button.disabled = False, True
-        if progress["error"] is not None:
+        if job.status != "done":
             self.status.object = "The sweep stopped: the last result is kept."
-            self.state.reject(progress["error"])
+            self.state.reject(job.error or "sweep: cancelled")
             return
-        dataset = progress["dataset"]
+        dataset = job.result
         other = [d for d in dataset["status"].dims if d != speed_axis(dataset)]
         with param.parameterized.batch_call_watchers(self):
             if other:
@@ -358,11 +349,11 @@ class SweepView(TabView):
                 self.campbell_at = self.param.campbell_at.objects[0]
             self.dataset = dataset
         self.download.disabled = False
-        self.status.object = f"{summary(dataset)} From the design of run {progress['revision']}."
+        self.status.object = f"{summary(dataset)} From the design of run {self._revision}."
 
     def cancel(self):
         """Stop a running sweep (the session is ending)."""
-        self.job.cancel()
+        self.state.jobs.drop(self.job)
 
     def __panel__(self):
         return self._layout

@@ -8,8 +8,8 @@ from scipy.stats import spearmanr
 
 from core.design import Design, TreadDesign
 from core.errors import TreadexError
-from core.pitch import apply_sequence, compare_sequences, design_sequence, rules_of
-from core.simulation import simulate
+from core.pitch import apply_sequence, design_sequence, rules_of
+from core.simulation import compare_sequences, simulate
 from core.tread.pitch_design import analyse
 from core.tread.pitch_search import optimise
 
@@ -76,3 +76,50 @@ def test_a_sequence_with_other_counts_is_refused(design):
 def test_a_tread_without_a_sequence_has_no_rules():
     with pytest.raises(TreadexError, match="no pitch sequence"):
         rules_of(Design())
+
+
+def test_the_search_with_progress_finds_what_optimise_finds(design):
+    from core.pitch import search_sequence
+    from core.tread.pitch_design import tonal_orders
+    from core.tread.pitch_search import Objective
+
+    rules = rules_of(design, max_run=4)
+    reports = []
+    outcome = search_sequence(rules, Objective(rules, tonal_orders(rules.n_pitches)), restarts=2, iterations=60,
+                              seed=7, progress=lambda done, total, best: reports.append((done, total, best)))
+    expected = optimise(rules, seed=7, restarts=2, iterations=60, exact=False, workers=1)
+    assert outcome.sequence == expected.sequence and not outcome.exact and not outcome.stopped
+    assert outcome.objective == pytest.approx(expected.objective, abs=1e-12)
+    assert reports[-1][:2] == (120, 120) and reports[-1][2] == pytest.approx(outcome.objective, abs=1e-12)
+    assert all(later[0] >= earlier[0] for earlier, later in zip(reports, reports[1:]))
+
+
+def test_a_stopped_search_gives_the_best_of_what_it_ran(design):
+    from core.pitch import search_sequence
+    from core.tread.pitch_design import tonal_orders
+    from core.tread.pitch_search import Objective
+
+    rules = rules_of(design, max_run=4)
+    calls = []
+    outcome = search_sequence(rules, Objective(rules, tonal_orders(rules.n_pitches)), restarts=3, iterations=200,
+                              seed=1, progress=lambda done, total, best: calls.append(done) or True)
+    assert outcome.stopped and max(calls) < 600  # stopped in its first restart
+    assert sorted(outcome.sequence) == sorted(design_sequence(design))
+
+
+def test_the_pitch_comparison_is_a_stage_of_the_simulation(design):
+    from core.cache import ResultCache
+
+    cache = ResultCache()
+    simulation = _quiet_simulate_in(design, cache)
+    sequence = design_sequence(design)[::-1]
+    comparison = simulation.pitch_comparison(sequence)
+    assert simulation.pitch_comparison(sequence.lower()) is comparison and cache.built["pitch comparison"] == 1
+    assert comparison.before.run is simulation.run  # the design's own roll, from the cache
+    assert comparison.after.design.tread.pitch_sequence == sequence
+
+
+def _quiet_simulate_in(design, cache):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return simulate(design, cache=cache)

@@ -3,12 +3,13 @@ superseded, cancelled, or refused without losing the design in force."""
 
 import re
 import threading
+import time
 
 import pytest
 
 import dashboard.state as app_state
 from core.design import Design
-from dashboard.background import BackgroundJob
+from dashboard.background import SessionRunner
 from dashboard.state import AppState
 
 #: A short run on a 2 mm grid: a half-space strip of 0.3 m solves in about a second.
@@ -26,17 +27,20 @@ def state():
 
 @pytest.fixture
 def served(monkeypatch):
-    """Jobs run as in a served session: start() returns while the thread works, and the test plays the poll.
+    """Jobs run as in a served session: start() returns while the job's thread works, and the test plays the poll.
 
     The solve waits at its first progress report until the test sets ``gate``.
     """
     started, gate = [], threading.Event()
     real_simulate = app_state.simulate
 
-    def start(job, work, tick):
-        thread = threading.Thread(target=work, daemon=True)
-        started.append((job, thread, tick))
-        thread.start()
+    class Poll:
+        def stop(self):
+            pass
+
+    def watch(tick):
+        started.append(tick)
+        return Poll()
 
     def gated_simulate(design, progress=None, **kwargs):
         if progress is None:  # a Winkler design: simulated on the session's thread
@@ -46,14 +50,14 @@ def served(monkeypatch):
         progress(0.5, "half-space contact: segment 2 of 4")  # raises once the job is cancelled
         return real_simulate(design, progress=progress, **kwargs)
 
-    monkeypatch.setattr(BackgroundJob, "start", start)
+    monkeypatch.setattr(SessionRunner, "_served", staticmethod(lambda: True))
+    monkeypatch.setattr(SessionRunner, "_watch", staticmethod(watch))
     monkeypatch.setattr(app_state, "simulate", gated_simulate)
     return started, gate
 
 
-def finish(job, thread, tick):
-    thread.join(60)
-    assert not thread.is_alive()
+def finish(job, tick):
+    assert job.wait(60)
     tick()
 
 
@@ -70,14 +74,18 @@ def test_while_solving_the_results_in_force_stay_and_the_widgets_show_the_design
     started, gate = served
     first, first_simulation, revision = state.design, state.simulation, state.revision
     assert state.edit({"road.contact": "halfspace"})  # accepted: it runs
-    (job, thread, tick) = started[0]
+    job, tick = state._job, started[0]
+    deadline = time.monotonic() + 60
+    while not job.message:  # its first progress report, from its thread
+        assert time.monotonic() < deadline
+        time.sleep(0.01)
     assert state.pending.road.contact == "halfspace" and state.busy
     assert state.design is first and state.simulation is first_simulation and state.revision == revision
     assert state.road.contact == "halfspace"  # the sidebar shows what is being solved
     tick()
     assert state.progress == 0.25 and state.progress_message == "half-space contact: segment 1 of 4"
     gate.set()
-    finish(job, thread, tick)
+    finish(job, tick)
     assert state.pending is None and not state.busy and state.progress == 0.0
     assert state.design.road.contact == "halfspace" and state.simulation.run.contact == "halfspace"
     assert state.revision == revision + 1
@@ -86,15 +94,16 @@ def test_while_solving_the_results_in_force_stay_and_the_widgets_show_the_design
 def test_an_edit_during_a_solve_builds_on_it_and_supersedes_it(state, served):
     started, gate = served
     state.edit({"road.contact": "halfspace"})
+    old_job = state._job
     assert state.edit({"operating.speed": 30.0})  # built on the design being solved, not on the one in force
     assert len(started) == 2 and state.pending.road.contact == "halfspace" and state.pending.operating.speed == 30.0
-    (old_job, old_thread, old_tick), (job, thread, tick) = started
-    assert old_job.cancelled.is_set()
+    (old_tick, tick), job = started, state._job
+    assert old_job.cancelled.is_set() and job is not old_job
     gate.set()
-    old_thread.join(60)
+    assert old_job.wait(60) and old_job.status == "cancelled"
     old_tick()  # a superseded job publishes nothing
     assert state.design.road.contact == "winkler" and state.pending is not None
-    finish(job, thread, tick)
+    finish(job, tick)
     assert (state.design.road.contact, state.design.operating.speed) == ("halfspace", 30.0)
     assert state.simulation.kinematics.speed == 30.0
 
@@ -102,24 +111,26 @@ def test_an_edit_during_a_solve_builds_on_it_and_supersedes_it(state, served):
 def test_a_winkler_edit_during_a_solve_ends_it_and_applies_at_once(state, served):
     started, gate = served
     state.edit({"road.contact": "halfspace"})
+    job = state._job
     assert state.edit({"road.contact": "winkler", "road.seed": 5})
     assert state.pending is None and state.design.road.seed == 5 and state.simulation.run.contact == "winkler"
-    assert started[0][0].cancelled.is_set()
+    assert job.cancelled.is_set()
     gate.set()
+    assert job.wait(60) and job.status == "cancelled"
 
 
 def test_cancel_keeps_the_design_in_force(state, served):
     started, gate = served
     first, first_simulation = state.design, state.simulation
     state.edit({"road.contact": "halfspace"})
+    job = state._job
     assert state.cancel_solve()
     assert state.pending is None and not state.busy
     assert state.design is first and state.simulation is first_simulation and state.road.contact == "winkler"
     assert state.messages[-1] == "half-space contact: cancelled; the design in force is unchanged"
-    job, thread, tick = started[0]
     gate.set()
-    thread.join(60)
-    tick()
+    assert job.wait(60) and job.status == "cancelled"  # stopped at its next progress report
+    started[0]()
     assert state.design is first and not state.cancel_solve()
 
 

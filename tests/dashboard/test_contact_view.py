@@ -4,9 +4,8 @@ import holoviews as hv
 import numpy as np
 import pytest
 
-import dashboard.views.contact as contact_view
 from core.errors import TreadexError
-from core.road.comparison import design_contact_comparison
+from core.simulation import Simulation
 from dashboard import units as du
 from dashboard.views.footprint import FootprintView
 
@@ -19,8 +18,8 @@ def view(coarse_state):
 
 
 def test_it_shows_cores_comparison_of_the_design_in_force(view, coarse_state):
-    expected = design_contact_comparison(coarse_state.simulation)
-    assert view.comparison is expected  # the one core function, from the shared cache
+    expected = coarse_state.simulation.contact_comparison
+    assert view.comparison is expected  # the design's stage, from the shared cache
     figures = expected.figures(coarse_state.design.operating.load)
     table = view.table.object
     assert list(table.columns) == ["Winkler bedding", "elastic half-space"]
@@ -61,10 +60,10 @@ def test_a_speed_keeps_the_comparison_and_a_new_road_clears_it(view, coarse_stat
 
 
 def test_a_refused_comparison_keeps_the_design_and_says_why(coarse_state, monkeypatch):
-    def refused(simulation, progress=None):
+    def refused(simulation, name, **kwargs):
         raise TreadexError("P_avg: is -3 kPa < 0 at step 0")
 
-    monkeypatch.setattr(contact_view, "design_contact_comparison", refused)
+    monkeypatch.setattr(Simulation, "stage", refused)
     view = FootprintView(coarse_state).contact
     design = coarse_state.design
     view.start()

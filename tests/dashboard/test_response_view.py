@@ -4,11 +4,10 @@ import holoviews as hv
 import numpy as np
 import pytest
 
-import dashboard.views.response as response_view
 from core.errors import TreadexError
 from core.response.belt import natural_frequency
 from core.response.summary import response_summary
-from core.simulation import respond
+from core.simulation import Simulation, respond
 from dashboard.views.response import ResponseView, mode_excitation
 
 
@@ -46,9 +45,9 @@ def test_each_driven_mode_is_coloured_by_its_modal_force_at_its_own_frequency(vi
     modes = response.modes
     for k in (0, len(n) // 2, len(n) - 1):  # a plain loop over the mode grid as the oracle
         power = 0.0
-        for row, l in enumerate(modes.lateral_orders):
+        for row, lateral in enumerate(modes.lateral_orders):
             for col, order in enumerate(modes.circumferential_orders):
-                if l == m[k] and order == n[k] and modes.kept[row, col]:
+                if lateral == m[k] and order == n[k] and modes.kept[row, col]:
                     line = int(np.argmin(np.where(response.frequency >= modes.frequency[row, col],
                                                   response.frequency, np.inf)))
                     power += abs(response.modal_force[line, row, col]) ** 2
@@ -98,10 +97,14 @@ def test_a_refused_belt_setting_keeps_the_design(view, coarse_state):
 def test_a_failed_response_is_said_and_the_last_one_kept(view, coarse_state, monkeypatch):
     drawn = view.response
 
-    def refused(design, **kwargs):
-        raise TreadexError("belt: the modes do not fit")
+    real = Simulation.stage
 
-    monkeypatch.setattr(response_view, "respond", refused)
+    def refused(simulation, name, **kwargs):
+        if name == "response":
+            raise TreadexError("belt: the modes do not fit")
+        return real(simulation, name, **kwargs)
+
+    monkeypatch.setattr(Simulation, "stage", refused)
     coarse_state.edit({"belt.loss_factor": 0.2})
     assert coarse_state.messages[-1] == "belt: the modes do not fit"
     assert view.response is drawn and view.status.object.startswith("The belt response failed")
@@ -109,8 +112,14 @@ def test_a_failed_response_is_said_and_the_last_one_kept(view, coarse_state, mon
 
 def test_a_hidden_tab_computes_nothing_until_shown(coarse_state, monkeypatch):
     calls = []
-    real = response_view.respond
-    monkeypatch.setattr(response_view, "respond", lambda design, **kwargs: calls.append(design) or real(design, **kwargs))
+    real = Simulation.stage
+
+    def counted(simulation, name, **kwargs):
+        if name == "response":
+            calls.append(simulation.design)
+        return real(simulation, name, **kwargs)
+
+    monkeypatch.setattr(Simulation, "stage", counted)
     view = ResponseView(coarse_state, shown=False)
     coarse_state.edit({"operating.speed": 30.0})
     assert calls == [] and view.response is None

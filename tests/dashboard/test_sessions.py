@@ -1,6 +1,5 @@
 """A session's end: nothing of it is kept alive, and an FE solve it started stops (docs/performance.md)."""
 
-import threading
 import time
 import weakref
 
@@ -65,28 +64,19 @@ def test_a_live_plot_drawn_for_a_session_hooks_its_cleanup_to_that_session():
 def test_a_cancelled_fe_solve_ends_its_child_process_and_caches_nothing():
     from core.cache import RESULTS
     from core.design import Design
-    from dashboard.views.mechanics import SolveCancelled, solve_elsewhere
+    from core.jobs import JobRunner
+    from core.simulation import solve_mechanics
 
     # a fine mesh and many steps: minutes of solving
     slow = Design().replace({"mechanics.element_size": 0.05e-3, "mechanics.steps": 1024}).mechanics
     entries = RESULTS.stats()["entries"]
-    cancel, outcome = threading.Event(), []
-
-    def solve():
-        try:
-            outcome.append(solve_elsewhere(slow, cancel))
-        except SolveCancelled as exc:
-            outcome.append(exc)
-
-    worker = threading.Thread(target=solve)
-    worker.start()
+    job = JobRunner().submit("FE solve", lambda job: solve_mechanics(slow, elsewhere=job.in_child))
     deadline = time.monotonic() + 60
     while not fe_children():  # the child has started
-        assert time.monotonic() < deadline and worker.is_alive(), outcome
+        assert time.monotonic() < deadline and not job.done, job.error
         time.sleep(0.1)
-    cancel.set()
-    worker.join(timeout=30)
-    assert not worker.is_alive() and isinstance(outcome[0], SolveCancelled)
+    job.cancel()
+    assert job.wait(30) and job.status == "cancelled"
     deadline = time.monotonic() + 10
     while fe_children():
         assert time.monotonic() < deadline, "the FE child process still runs"
@@ -98,8 +88,8 @@ def test_a_cached_section_is_returned_without_a_child_process(monkeypatch):
     import multiprocessing
 
     from core.design import Design
+    from core.jobs import JobRunner
     from core.simulation import solve_mechanics
-    from dashboard.views.mechanics import solve_elsewhere
 
     coarse = Design().replace({"mechanics.element_size": 0.6e-3, "mechanics.steps": 32}).mechanics
     solved = solve_mechanics(coarse)  # in this process, into the shared cache
@@ -108,4 +98,5 @@ def test_a_cached_section_is_returned_without_a_child_process(monkeypatch):
         raise AssertionError("a cached section started a process")
 
     monkeypatch.setattr(multiprocessing, "get_context", no_process)
-    assert solve_elsewhere(coarse, threading.Event()) is solved
+    job = JobRunner().submit("FE solve", lambda job: solve_mechanics(coarse, elsewhere=job.in_child))
+    assert job.wait(30) and job.result is solved

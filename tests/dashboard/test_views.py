@@ -253,21 +253,14 @@ def test_the_history_tab_holds_one_dynamic_plot_per_history(state):
 
 
 def test_a_second_sessions_page_load_solve_is_the_cached_solution():
-    import asyncio
-    from concurrent.futures import ThreadPoolExecutor
-
     from dashboard.views import MechanicsView
-
-    def run(coroutine):  # on a loop of its own (the browser tests leave theirs running on this thread)
-        with ThreadPoolExecutor(1) as pool:
-            return pool.submit(asyncio.run, coroutine).result()
 
     first, second = AppState(), AppState()
     for state in (first, second):
         state.mechanics.param.update(element_size=0.6, steps=32)  # coarse: a quick solve
     views = [MechanicsView(first), MechanicsView(second)]
-    run(views[0].solve())  # as pn.state.onload runs it when a page has loaded
-    run(views[1].solve())
+    assert views[0].solve()  # as pn.state.onload runs it when a page has loaded (unserved: to its end)
+    assert views[1].solve()
     assert first.mechanics_result is not None and second.mechanics_result is first.mechanics_result
     assert len(views[1]._plots.objects) == 7 and not views[1].solve_button.disabled
 

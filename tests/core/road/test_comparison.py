@@ -7,7 +7,7 @@ from core import Design, simulate
 from core.cache import ResultCache
 from core.contact.footprint import parametric_footprint
 from core.errors import TextureOverloadError
-from core.road.comparison import compare_contact_models, design_contact_comparison, r_figures
+from core.road.comparison import compare_contact_models, r_figures
 from core.road.generators import random_road, smooth_road
 from core.road.halfspace import nominal_pressure, patch_halfspace_pressure
 from core.road.pressure import patch_road_pressure
@@ -70,7 +70,7 @@ def test_an_overload_is_an_error_unless_only_compared(patch):
 
 def test_a_designs_comparison_stands_where_its_run_starts():
     s = simulate(COARSE, cache=ResultCache())
-    c = design_contact_comparison(s)
+    c = s.contact_comparison
     assert c.nominal_pressure == pytest.approx(COARSE.operating.load / s.footprint.contact_area, rel=1e-15)
     run_r = s.result.road_under_patch(0) * s.footprint.mask
     # the run's strip is solved in segments with margins, the comparison's patch alone: the same R near enough
@@ -78,14 +78,14 @@ def test_a_designs_comparison_stands_where_its_run_starts():
     assert np.abs(c.halfspace.R - s.result.road_under_patch(3) * s.footprint.mask).max() > 0.1 * run_r.max()
     # the bedding at the same place (its h_ref under this patch, not the whole strip's as in a Winkler run)
     winkler = simulate(COARSE.replace("road.contact", "winkler"), cache=ResultCache())
-    np.testing.assert_array_equal(design_contact_comparison(winkler).winkler.R, c.winkler.R)
+    np.testing.assert_array_equal(winkler.contact_comparison.winkler.R, c.winkler.R)
 
 
 def test_a_design_on_a_finer_contact_grid_compares_on_it():
     d = COARSE.replace({"road.contact_element_size": 1e-3, "operating.distance": 0.08, "footprint.length": 0.06,
                         "footprint.width": 0.06})
     s = simulate(d, cache=ResultCache())
-    c = design_contact_comparison(s)
+    c = s.contact_comparison
     assert s.contact_road.dx == pytest.approx(s.road.dx / 2) and c.halfspace.subdivision == (2, 2)
     assert c.winkler.R.shape == c.halfspace.R.shape == s.footprint.shape
 
@@ -93,8 +93,8 @@ def test_a_design_on_a_finer_contact_grid_compares_on_it():
 def test_the_comparison_is_cached_on_what_it_reads():
     cache = ResultCache()
     s = simulate(COARSE, cache=cache)
-    first = design_contact_comparison(s, cache=cache)
+    first = s.contact_comparison
     faster = simulate(COARSE.replace("operating.speed", 30.0), cache=cache)
-    assert design_contact_comparison(faster, cache=cache) is first  # the speed is not read
+    assert faster.contact_comparison is first and cache.built["contact comparison"] == 1  # the speed is not read
     other = simulate(COARSE.replace("road.poisson", 0.4), cache=cache)
-    assert design_contact_comparison(other, cache=cache).halfspace.poisson == 0.4
+    assert other.contact_comparison.halfspace.poisson == 0.4
