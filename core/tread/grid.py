@@ -108,6 +108,38 @@ def element_grid(extent, element_size, pixel_cols, n_rows=None):
     return rows, cols
 
 
+def check_saved_grid(path):
+    """Refuse a saved pattern (``.npz``) whose T and IT would exceed the memory budget, from their headers only.
+
+    The arrays' shapes and types are read from the ``.npy`` headers inside the archive, so
+    that a small file that decompresses to gigabytes is refused before it is decompressed.
+    A file that is not such an archive is left to the reader to refuse.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A file written by :meth:`core.tread.pattern.TreadPattern.to_npz`.
+    """
+    import zipfile
+
+    shapes, itemsizes = {}, 0
+    try:
+        with zipfile.ZipFile(path) as archive:
+            for name in ("T", "IT"):
+                with archive.open(f"{name}.npy") as member:
+                    fmt = np.lib.format
+                    version = fmt.read_magic(member)
+                    read = fmt.read_array_header_1_0 if version == (1, 0) else fmt.read_array_header_2_0
+                    shape, _, dtype = read(member)
+                shapes[name], itemsizes = shape, itemsizes + dtype.itemsize
+    except (OSError, KeyError, ValueError, zipfile.BadZipFile):
+        return
+    rows, cols = (float(n) for n in (shapes["T"] + (1, 1))[:2])
+    count = float(np.prod([float(n) for n in shapes["T"]]))
+    check_grid(f"tread pattern: {path}", (rows, cols), "element grid", count * (TREAD_BYTES_PER_ELEMENT + itemsizes),
+               "save the pattern at a larger element")
+
+
 def axis_weights(n_pixels, n_elements):
     """Area-average weights of ``n_pixels`` equal pixels in ``n_elements`` equal elements.
 

@@ -134,7 +134,10 @@ class TreadPattern(GridCoordinates):
     @classmethod
     def from_npz(cls, path):
         """Read a file written by :meth:`to_npz` (``allow_pickle=False``)."""
+        from .grid import check_saved_grid
+
         path = Path(path)
+        check_saved_grid(path)  # from the headers, before anything is decompressed
         try:
             with np.load(path, allow_pickle=False) as data:
                 T, IT, meta = data["T"], data["IT"], json.loads(str(data["meta"]))

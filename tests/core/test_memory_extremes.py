@@ -8,6 +8,8 @@ may be refused by that range (once the design declares it) or by the budget; an 
 inside every plausible range but too large in total must be refused by the budget itself.
 """
 
+import io
+import json
 import os
 import re
 import resource
@@ -20,6 +22,7 @@ import numpy as np
 import pytest
 
 from core.budget import BUDGET_VARIABLE, DEFAULT_BUDGET
+from core.tread.pattern import NPZ_FORMAT
 
 #: Seconds within which a refusal must come (a bound on a hung allocation, not a benchmark).
 WALL_LIMIT = 5.0
@@ -49,6 +52,7 @@ CASES = [
     pytest.param(["tread", "summer-4rib", "--px-per-mm", "999"], ANY, id="tread-px-per-mm-huge"),
     pytest.param(["tread", "slick", "--px-per-mm", "0.021"], ANY, id="tread-px-per-mm-tiny"),
     pytest.param(["tread", "summer-4rib", "--width-mm", "1e7"], RANGE_OR_BUDGET, id="tread-width-10km"),
+    pytest.param(["roll", "--tread", "{saved}", *RUN], BUDGET, id="tread-saved-npz-bomb"),
     # the footprint and the road
     pytest.param(["footprint", "--element-mm", "1e-4"], RANGE_OR_BUDGET, id="footprint-element-0.1um"),
     pytest.param(["footprint", "--length-mm", "7000", "--width-mm", "7000"], RANGE_OR_BUDGET, id="footprint-7m"),
@@ -71,11 +75,26 @@ CASES = [
 
 @pytest.fixture(scope="module")
 def files(tmp_path_factory):
-    """Input files the cases name: a 1000-sample road profile."""
+    """Input files the cases name: a 1000-sample road profile, and a saved pattern of 1 kB that claims 10¹⁰ elements."""
     folder = tmp_path_factory.mktemp("extremes")
     profile = folder / "profile.csv"
     np.savetxt(profile, np.random.default_rng(0).normal(0.0, 1e-3, (1000, 1)) * 1e3, delimiter=",")
-    return {"profile": str(profile)}
+    return {"profile": str(profile), "saved": str(saved_pattern_claiming(folder / "bomb.npz", (100_000, 100_000)))}
+
+
+def saved_pattern_claiming(path, shape):
+    """A ``.npz`` whose T and IT headers declare ``shape`` and which holds no data (what a zip bomb unpacks to)."""
+    import zipfile
+
+    with zipfile.ZipFile(path, "w") as archive:
+        for name, descr in (("T", "<f8"), ("IT", "|i1")):
+            header = io.BytesIO()
+            np.lib.format.write_array_header_1_0(header, {"descr": descr, "fortran_order": False, "shape": shape})
+            archive.writestr(f"{name}.npy", header.getvalue())
+        meta = io.BytesIO()
+        np.save(meta, np.array(json.dumps({"format": NPZ_FORMAT, "dx": 1e-3, "dy": 1e-3})))
+        archive.writestr("meta.npy", meta.getvalue())
+    return path
 
 
 def refuse(args, budget_mb=None):
