@@ -1,9 +1,15 @@
-"""The machinery of a design's sections: fields with units and ranges, checked on construction, to and from JSON.
+"""The machinery of a design's sections: each field declared once, checked on construction, to and from JSON.
 
-A section is a frozen dataclass whose fields are made with :func:`setting` (unit,
-type, range, choices, doc). :class:`Section` checks and converts every field when
-a section is made (a one-line :class:`~core.errors.TreadexError` naming
-``section.field`` and the value), and writes and reads its JSON values.
+A section is a frozen dataclass whose fields are made with :func:`setting`. The one
+declaration carries everything any face of treadex needs to know of the field: its
+SI unit and display quantity (the SI/US pair of :data:`core.units.DISPLAY`), its
+type, bounds (open or closed), soft bounds and step for sliders, choices, label,
+help, command-line stem, and whether and where the app shows it. :class:`Section`
+checks and converts every field when a section is made (a one-line
+:class:`~core.errors.TreadexError` naming ``section.field`` and the value) and
+writes and reads its JSON values; the command line (:mod:`core.cli._design_args`),
+the app's forms (:mod:`dashboard.settings`) and the JSON Schema
+(:mod:`core.design.schema`) are generated from the same declarations.
 """
 
 import dataclasses
@@ -16,17 +22,76 @@ import numpy as np
 
 from .embedded import EmbeddedFile
 from .errors import TreadexError, describe
-from .tread.regions import Annotation, parse_annotations
+from .units import DISPLAY, QUANTITY_OF_UNIT
+
+#: Where the app shows a field: in its form's basic part, or under "Advanced".
+APP_PLACES = ("basic", "advanced")
 
 
 def setting(default, unit="", kind=float, low=None, high=None, low_open=False, high_open=False, choices=None,
-            optional=False, doc=""):
-    """A design field with its unit, type and valid range (checked whenever a design is made)."""
-    spec = dict(unit=unit, kind=kind, low=low, high=high, low_open=low_open, high_open=high_open,
-                choices=choices, optional=optional, doc=doc)
+            optional=False, doc="", *, quantity=None, soft=None, step=None, label=None, cli=None, cli_us=None,
+            cli_part=None, app=None, form=None, widget=None, shown=None):
+    """A design field, declared once: everything the design, the CLI, the app and the JSON Schema know of it.
+
+    Parameters
+    ----------
+    default
+        The value of a new design (immutable). ``None`` with ``optional``: the source's or the model's own.
+    unit : str
+        SI unit of the value ("m", "N", "Pa/m", ""; plain numbers have none).
+    kind
+        ``float``, ``int``, ``bool``, ``str``, a Section class, or one of the structured kinds "file",
+        "annotations", "strokes", "lengths", "probes".
+    low, high : float, optional
+        Bounds in SI; ``low_open``/``high_open`` make them exclusive.
+    choices : tuple of str, optional
+        The valid values of a text field.
+    optional : bool
+        ``None`` is a valid value.
+    doc : str
+        Help text: one sentence, the app's tooltip and the CLI's help.
+    quantity : str, optional
+        Display quantity of :data:`core.units.DISPLAY` (its SI/US units); default from ``unit``.
+    soft : (float, float), optional
+        Slider range in SI (inside the bounds).
+    step : float, optional
+        Slider step in SI.
+    label : str, optional
+        The app's label (default: the name, capitalised, underscores as spaces).
+    cli : str, optional
+        Stem of the command-line option, typed in the SI display unit (``"element-mm"`` → ``--element-mm``);
+        None: only ``--set``.
+    cli_us : str, optional
+        Stem of an option typed in the US display unit (``"load-lbf"``), exclusive with ``cli``.
+    cli_part : str, optional
+        The group of options it belongs to on the command line (default: the section's; the road's bedding
+        and contact model are offered unprefixed, apart from the road's ``--road-`` options).
+    app : {"basic", "advanced"}, optional
+        Where the app shows the field; None: not as a widget of its own.
+    form : str, optional
+        The app's settings form that holds it (default: the section's).
+    widget : str, optional
+        The widget's parameter name in that form (default: the field's name).
+    shown : optional
+        SI value a widget of an optional field shows before a design fills it.
+    """
     if isinstance(default, (list, dict)):
         raise TypeError("settings hold immutable defaults")
+    if quantity is None:
+        quantity = QUANTITY_OF_UNIT.get(unit) if kind in (float, int, "lengths") else None
+    if quantity is not None and DISPLAY[quantity][0] != unit:
+        raise TypeError(f"quantity {quantity!r} holds values in {DISPLAY[quantity][0]!r}, not {unit!r}")
+    if app is not None and app not in APP_PLACES:
+        raise TypeError(f"app must be one of {APP_PLACES}, got {app!r}")
+    spec = dict(unit=unit, kind=kind, low=low, high=high, low_open=low_open, high_open=high_open,
+                choices=choices, optional=optional, doc=doc, quantity=quantity, soft=soft, step=step, label=label,
+                cli=cli, cli_us=cli_us, cli_part=cli_part, app=app, form=form, widget=widget, shown=shown)
     return field(default=default, metadata=spec)
+
+
+def label_of(name, spec):
+    """The label a field is shown with ("Element size"), without its unit."""
+    return spec.get("label") or name.replace("_", " ").capitalize()
 
 
 def _number(where, value, spec):
@@ -90,6 +155,8 @@ def coerce(where, value, spec):
             raise TreadexError(f"{where}: expected an EmbeddedFile, got {describe(value)}")
         return value
     if kind == "annotations":
+        from .tread.regions import Annotation, parse_annotations
+
         if isinstance(value, (list, tuple)) and all(isinstance(a, Annotation) for a in value):
             return tuple(value)
         return parse_annotations(list(value) if isinstance(value, tuple) else value, source=where)
@@ -125,27 +192,47 @@ def coerce(where, value, spec):
 class Section:
     """Checks every field on construction; JSON in and out; dotted replacement."""
 
+    #: The section's name in a design ("road"); "" for a nested section, whose errors name only the field.
     _name = ""
 
     def __post_init__(self):
         for f in dataclasses.fields(self):
             if f.metadata:
-                object.__setattr__(self, f.name, coerce(f"{self._name}.{f.name}", getattr(self, f.name), f.metadata))
+                where = f"{self._name}.{f.name}" if self._name else f.name
+                object.__setattr__(self, f.name, coerce(where, getattr(self, f.name), f.metadata))
         self._check()
 
     def _check(self):
         """Rules between fields (subclasses)."""
 
-    def to_dict(self, embed=True):
-        """The section as plain JSON values (files as base64 records, or name and SHA-256 only)."""
+    def to_dict(self, embed=True, default=None, complete=False):
+        """The section as plain JSON values (files as base64 records, or name and SHA-256 only).
+
+        The canonical form has one rule: a field at its default is left out (a nested
+        section holds only its fields that differ), so a file and a design key say only
+        what the design changes. ``default`` is the section to compare with (a new one of
+        this type); ``complete`` writes every field.
+        """
+        default = type(self)() if default is None and not complete else default
         out = {}
         for f in dataclasses.fields(self):
-            out[f.name] = encode(getattr(self, f.name), embed)
+            value = getattr(self, f.name)
+            if complete:
+                out[f.name] = value.to_dict(embed, complete=True) if isinstance(value, Section) else encode(value, embed)
+                continue
+            base = getattr(default, f.name)
+            if value == base:
+                continue
+            out[f.name] = value.to_dict(embed, default=base) if isinstance(value, Section) else encode(value, embed)
         return out
 
     @classmethod
-    def from_dict(cls, data, where=None):
-        """The section of a project file's JSON values, every setting checked."""
+    def from_dict(cls, data, where=None, default=None):
+        """The section of a project file's JSON values, every setting checked.
+
+        A field left out takes its value from ``default`` (a new section of this type; a
+        nested section's default is its parent's): the reverse of :meth:`to_dict`.
+        """
         where = where or cls._name
         if not isinstance(data, dict):
             raise TreadexError(f"{where}: expected an object of settings, got {describe(data)}")
@@ -156,9 +243,13 @@ class Section:
         values = {}
         for key, value in data.items():
             kind = names[key].metadata.get("kind") if names[key].metadata else None
-            values[key] = decode(value, kind, f"{where}.{key}", names[key])
+            if isinstance(kind, type) and issubclass(kind, Section) and value is not None:
+                base = getattr(default, key) if default is not None else names[key].default
+                values[key] = kind.from_dict(value, f"{where}.{key}", default=base)
+            else:
+                values[key] = decode(value, kind, f"{where}.{key}", names[key])
         try:
-            return cls(**values)
+            return dataclasses.replace(default, **values) if default is not None else cls(**values)
         except TreadexError as exc:
             raise TreadexError(_prefixed(str(exc), cls._name, where)) from None
 
@@ -175,6 +266,8 @@ def _prefixed(message, name, where):
     """
     if where == name:
         return message
+    if not name:
+        return f"{where}.{message}"
     if message.startswith((name + ".", name + ":")):
         return where + message[len(name):]
     return f"{where}: {message}"
@@ -186,6 +279,8 @@ def encode(value, embed):
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {f.name: encode(getattr(value, f.name), embed) for f in dataclasses.fields(value)}
     if isinstance(value, tuple):
+        from .tread.regions import Annotation
+
         return [a.to_dict("m") if isinstance(a, Annotation) else encode(a, embed) for a in value]
     return value
 
@@ -196,37 +291,16 @@ def decode(value, kind, where, f):
     if kind == "file":
         return EmbeddedFile.from_dict(value, where)
     if kind == "annotations":
+        from .tread.regions import parse_annotations
+
         return parse_annotations(value, source=where)
     if kind == "strokes":
         from .tread.corrections import parse_strokes
 
         return parse_strokes(value, source=where)
-    if isinstance(kind, type) and issubclass(kind, Section):
-        return kind.from_dict(value, where)
-    if isinstance(kind, type) and dataclasses.is_dataclass(kind):
-        return dataclass_from_dict(kind, value, where)
-    if kind is None:  # a plain dataclass field (the compound, the FE section)
-        return value
     if kind in ("lengths", "probes") and isinstance(value, list):
         return tuple(tuple(v) if isinstance(v, list) else v for v in value)
     return value
-
-
-def dataclass_from_dict(cls, data, where):
-    """A plain frozen dataclass of numbers (the compound, the FE section) from JSON, type-checked."""
-    if not isinstance(data, dict):
-        raise TreadexError(f"{where}: expected an object of settings, got {describe(data)}")
-    names = [f.name for f in dataclasses.fields(cls)]
-    unknown = sorted(set(data) - set(names))
-    if unknown:
-        raise TreadexError(f"{where}: unknown setting {unknown[0]!r}; valid: {', '.join(names)}")
-    for key, value in data.items():
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise TreadexError(f"{where}.{key}: expected a number, got {describe(value)}")
-    try:
-        return cls(**data)
-    except TreadexError as exc:
-        raise TreadexError(f"{where}.{exc}" if not str(exc).startswith(where) else str(exc)) from None
 
 
 def canonical_digest(value):

@@ -169,3 +169,63 @@ def unit_system(name):
         return UNIT_SYSTEMS[str(name).lower()]
     except KeyError:
         raise TreadexError(f"units: expected 'si' or 'us', got {name!r}") from None
+
+
+#: Display units of every quantity a design field or a figure is shown in: quantity → (SI unit of its values,
+#: {system: (label, SI size of one display unit)}). The app, the CLI, reports and the JSON Schema all read it, so a
+#: field says only its quantity. Designers read contact pressures in kPa, moduli in MPa and beddings in N/mm³ (not in
+#: scientific notation); the belt's stiffnesses, tensions and masses have no customary US unit in tire practice and
+#: are shown in SI in both systems.
+DISPLAY = {
+    "plain": ("", {"SI": ("", 1.0), "US": ("", 1.0)}),
+    "small_length": ("m", {"SI": ("mm", MILLIMETRE), "US": ("in", INCH)}),
+    "length": ("m", {"SI": ("m", 1.0), "US": ("in", INCH)}),
+    "small_area": ("m^2", {"SI": ("mm²", MILLIMETRE**2), "US": ("in²", SQUARE_INCH)}),
+    "area": ("m^2", {"SI": ("m²", 1.0), "US": ("in²", SQUARE_INCH)}),
+    "resolution": ("1/m", {"SI": ("px/mm", 1 / MILLIMETRE), "US": ("px/in", 1 / INCH)}),
+    "force": ("N", {"SI": ("N", 1.0), "US": ("lbf", POUND_FORCE)}),
+    "pressure": ("Pa", {"SI": ("kPa", 1e3), "US": ("psi", PSI)}),
+    "modulus": ("Pa", {"SI": ("MPa", MEGAPASCAL), "US": ("psi", PSI)}),
+    "stiffness": ("Pa/m", {"SI": ("N/mm³", NEWTON_PER_CUBIC_MILLIMETRE), "US": ("psi/in", PSI / INCH)}),
+    "mass_density": ("kg/m^3", {"SI": ("kg/m³", 1.0), "US": ("lb/in³", POUND_MASS / CUBIC_INCH)}),
+    "weight_density": ("N/m^3", {"SI": ("N/m³", 1.0), "US": ("lbf/in³", POUND_FORCE / CUBIC_INCH)}),
+    "wave_speed": ("m/s", {"SI": ("m/s", 1.0), "US": ("in/s", INCH)}),
+    "vehicle_speed": ("m/s", {"SI": ("km/h", KMH), "US": ("mph", MPH)}),
+    "time": ("s", {"SI": ("s", 1.0), "US": ("s", 1.0)}),
+    "frequency": ("Hz", {"SI": ("Hz", 1.0), "US": ("Hz", 1.0)}),
+    "angle": ("deg", {"SI": ("deg", 1.0), "US": ("deg", 1.0)}),
+    "percent": ("%", {"SI": ("%", 1.0), "US": ("%", 1.0)}),
+    "decibel": ("dB", {"SI": ("dB", 1.0), "US": ("dB", 1.0)}),
+    "moment": ("N m", {"SI": ("N·m", 1.0), "US": ("lbf·in", POUND_FORCE * INCH)}),
+    "bending": ("N m", {"SI": ("N·m", 1.0), "US": ("N·m", 1.0)}),
+    "tension": ("N/m", {"SI": ("N/m", 1.0), "US": ("N/m", 1.0)}),
+    "foundation": ("N/m^3", {"SI": ("N/m³", 1.0), "US": ("N/m³", 1.0)}),
+    "areal_mass": ("kg/m^2", {"SI": ("kg/m²", 1.0), "US": ("kg/m²", 1.0)}),
+}
+
+#: The quantity a field of this SI unit is shown in when its declaration names none.
+QUANTITY_OF_UNIT = {"": "plain", "m": "small_length", "m^2": "small_area", "1/m": "resolution", "N": "force",
+                    "Pa": "modulus", "Pa/m": "stiffness", "kg/m^3": "mass_density", "m/s": "vehicle_speed",
+                    "s": "time", "Hz": "frequency", "deg": "angle", "%": "percent", "dB": "decibel",
+                    "N m": "bending", "N/m": "tension", "N/m^3": "foundation", "kg/m^2": "areal_mass"}
+
+
+def display_unit(quantity, system="SI"):
+    """``(label, SI size of one display unit)`` of ``quantity`` in ``system`` ("SI" or "US").
+
+    Examples
+    --------
+    >>> display_unit("small_length", "US")
+    ('in', 0.0254)
+    >>> display_unit("modulus")
+    ('MPa', 1000000.0)
+    """
+    from .errors import TreadexError
+
+    if quantity not in DISPLAY:
+        raise TreadexError(f"quantity: unknown {quantity!r}; valid: {', '.join(DISPLAY)}")
+    systems = DISPLAY[quantity][1]
+    key = str(system).upper()
+    if key not in systems:
+        raise TreadexError(f"units: expected 'SI' or 'US', got {system!r}")
+    return systems[key]

@@ -24,38 +24,23 @@ import panel as pn
 
 from core import spectra
 from core.design import ROAD_KINDS, EmbeddedFile
-from core.units import MILLIMETRE, SQUARE_INCH, INCH
 
 from . import plots
 from . import units as du
 from .literal import html_text
 from .offline import inline_cdn_links
 
-#: SI unit of a design field → the display quantity of :mod:`dashboard.units` it is shown in.
-_QUANTITY = {"m": "small_length", "m/s": "vehicle_speed", "N": "force", "Pa": "modulus", "Pa/m": "stiffness",
-             "kg/m^3": "mass_density"}
-#: Units the display systems do not name: (label, SI size of one display unit) per system.
-_EXTRA = {"m^2": {"SI": ("mm²", MILLIMETRE**2), "US": ("in²", SQUARE_INCH)},
-          "1/m": {"SI": ("px/mm", 1 / MILLIMETRE), "US": ("px/in", 1 / INCH)}}
-#: Units of the compound's fields (a plain dataclass without field metadata).
-_COMPOUND_UNITS = {"modulus": "Pa", "density": "kg/m^3", "depth": "m"}
 #: The sections of a design that determine the rolling run, in the order shown.
 SECTIONS = ("tread", "footprint", "road", "operating", "compound", "analysis")
 
 
-def _display(units, si_unit, value):
-    """(value, label) of an SI value in the display units, or as it is when the unit has no display form."""
-    if si_unit in _QUANTITY:
-        quantity = _QUANTITY[si_unit]
-        return du.from_si(units, quantity, value), du.label(units, quantity)
-    if si_unit in _EXTRA:
-        label, size = _EXTRA[si_unit][units]
-        return value / size, label
-    return value, {"deg": "deg", "%": "%"}.get(si_unit, si_unit)
+def _display(units, quantity, value):
+    """(value, label) of an SI value of a declared display ``quantity`` in the display units."""
+    return du.from_si(units, quantity or "plain", value), du.label(units, quantity or "plain")
 
 
-def _text(value, si_unit, units):
-    """A setting as (value text, unit text) for a table row."""
+def _text(value, quantity, units):
+    """A setting (of a declared display ``quantity``) as (value text, unit text) for a table row."""
     if value is None or value == "":
         return "—", ""
     if isinstance(value, bool):
@@ -64,22 +49,22 @@ def _text(value, si_unit, units):
         return f"{value.filename} ({len(value.data):,} bytes, SHA-256 {value.sha256[:12]}…)", ""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         if isinstance(value, int):
-            return f"{value}", si_unit
-        shown, label = _display(units, si_unit, value)
+            return f"{value}", du.label(units, quantity or "plain")
+        shown, label = _display(units, quantity, value)
         return f"{shown:.6g}", label
     if isinstance(value, tuple):
         if not value:
             return "none", ""
         if all(hasattr(a, "rib_height_ratio") for a in value):  # annotations: points and ratios
-            shown = [f"({_display(units, 'm', a.at[0])[0]:.4g}, {_display(units, 'm', a.at[1])[0]:.4g}) → "
+            shown = [f"({_display(units, 'small_length', a.at[0])[0]:.4g}, {_display(units, 'small_length', a.at[1])[0]:.4g}) → "
                      f"{a.rib_height_ratio:g}" for a in value[:8]]
             more = f" … ({len(value)} in all)" if len(value) > 8 else ""
-            return "; ".join(shown) + more, f"at [{_display(units, 'm', 0.0)[1]}] → ratio"
+            return "; ".join(shown) + more, f"at [{_display(units, 'small_length', 0.0)[1]}] → ratio"
         if all(isinstance(v, tuple) for v in value):  # probes (row, column)
             return ", ".join(f"({r}, {c})" for r, c in value), "(row, column)"
-        shown = [_display(units, si_unit, v) for v in value]
+        shown = [_display(units, quantity, v) for v in value]
         return ", ".join(f"{v:.4g}" for v, _ in shown), shown[0][1]
-    return str(value), si_unit
+    return str(value), ""
 
 
 def design_parameters(design):
@@ -103,14 +88,14 @@ def design_parameters(design):
             value = getattr(section, f.name)
             if name == "tread" and f.name in ("pattern", "image", "saved") and value is None:
                 continue
-            si_unit = f.metadata.get("unit", "") if f.metadata else _COMPOUND_UNITS.get(f.name, "")
+            quantity = f.metadata.get("quantity")
             if name == "road" and f.name == "stiffness" and value is None:
                 rows.append((f.name, "E/h of the compound", ""))
                 continue
             if name == "road" and f.name == "contact_element_size" and value is None:
                 rows.append((f.name, "the element size", ""))
                 continue
-            rows.append((f.name, *_text(value, si_unit, units)))
+            rows.append((f.name, *_text(value, quantity, units)))
         tables[name] = rows
     return tables
 
@@ -173,15 +158,15 @@ def texture_note(run, units):
 
 def field_text(path, value, units):
     """A design field's value (as :func:`core.sweep.changed_fields` gives it, SI) as text in the display units."""
+    from core.design import field_at
     from core.errors import TreadexError
-    from core.sweep.axes import field_spec
 
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         try:
-            _, si_unit = field_spec(path)
+            quantity = field_at(path).spec["quantity"]
         except TreadexError:
-            si_unit = ""
-        text, unit = _text(value, si_unit, units)
+            quantity = None
+        text, unit = _text(value, quantity, units)
         return f"{text} {unit}".strip()
     if value is None:
         return "—"

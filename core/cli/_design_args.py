@@ -19,27 +19,15 @@ the design is imported when the options are read, or when ``--help`` shows a def
 
 import argparse
 import dataclasses
-import math
 from pathlib import Path
 from typing import NamedTuple
 
 from ..errors import TreadexError
-from ..units import KMH, MEGAPASCAL, MILLIMETRE, MPH, NEWTON_PER_CUBIC_MILLIMETRE, POUND_FORCE
+from ..units import MILLIMETRE
 from ._common import add_units_option, positive
 
 #: Where a value comes from when the user leaves it out: shown by :class:`DesignHelpFormatter`.
 DEFAULT = "{default}"
-
-
-def _unit_interval(text):
-    """argparse type: a number in [0, 1]."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number in [0, 1], got {text!r}") from None
-    if not 0 <= value <= 1:
-        raise argparse.ArgumentTypeError(f"must lie in [0, 1], got {text}")
-    return value
 
 
 #: Marks a yes/no option (``--x`` / ``--no-x``).
@@ -47,11 +35,12 @@ FLAG = "flag"
 
 
 class Setting(NamedTuple):
-    """One option that sets one field of a design section.
+    """One option that sets one field of a design section, generated from the field's declaration.
 
     ``scale`` is the SI size of the option's unit (``si = value * scale``) and
     ``unit`` its label; ``type`` is the argparse type, or :data:`FLAG` for a
-    ``--x`` / ``--no-x`` pair.
+    ``--x`` / ``--no-x`` pair. ``us_stem`` (with ``us_scale``, ``us_unit``) is an
+    exclusive alternative typed in the US unit (``--load-lbf`` beside ``--load-n``).
     """
 
     stem: str
@@ -61,127 +50,55 @@ class Setting(NamedTuple):
     unit: str = ""
     type: object = float
     metavar: str = None
+    us_stem: str = None
+    us_scale: float = 1.0
+    us_unit: str = ""
 
 
-# --------------------------------------------------------------------------- the parts' options
-MM, P = MILLIMETRE, positive  # most lengths must be > 0, checked as typed by argparse (as before)
-
-TREAD = (
-    Setting("width-mm", "width", "lateral image width [mm] (default: the pattern's)", MM, "mm", P),
-    Setting("length-mm", "length", "circumferential image length [mm] (default: the pattern's)", MM, "mm", P),
-    Setting("px-per-mm", "resolution", "pixels per mm, instead of width/length", 1 / MM, "px/mm", P),
-    Setting("element-mm", "element_size", f"element size of the computation grid [mm] ({DEFAULT})", MM, "mm", P),
-    Setting("invert", "invert", "dark is contact (ink footprints); --no-invert: bright is contact", type=FLAG),
-    Setting("depth-map", "depth_map", "grey = rubber height / tread depth", type=FLAG),
-    Setting("method", "method", "segmentation: otsu (one global threshold), local (flattened light, adaptive), "
-            "ridge (dark groove lines: photographs) or auto (the best by quality) (default: the pattern's, else otsu)",
-            type=str, metavar="METHOD"),
-    Setting("threshold", "threshold", "grey threshold in [0, 1] (default: the method's own; local and ridge: of the "
-            "flattened grey; a depth map: its contact level)", type=_unit_interval),
-    Setting("deskew", "deskew", "turn the image to the rolling direction of its circumferential grooves "
-            "(reports rotation_deg)", type=FLAG),
-    Setting("crop", "crop", "auto: drop the background margins around the tread band (reports the crop box; "
-            "--width-mm/--length-mm are then the band's); none", type=str, metavar="auto|none"),
-    Setting("cleanup-mm2", "cleanup_area", f"specks and holes up to this area are removed [mm²] ({DEFAULT})",
-            MM**2, "mm²"),
-    Setting("it-threshold", "it_threshold", f"contact fraction at which IT = 1 ({DEFAULT})", type=_unit_interval),
-    Setting("rib-law", "rib_factor_law", f"rib-factor law: {{choices}} ({DEFAULT})", type=str, metavar="LAW"),
-    Setting("pitch-sequence", "pitch_sequence", "pitch letters around the tire, e.g. SMLLMS (an image needs "
-            "--tire-size or --circumference-mm with it)", type=str, metavar="SEQ"),
-)
-
-FOOTPRINT = (
-    Setting("kind", "kind", f"{{choices}} ({DEFAULT}; a --map makes it measured)", type=str, metavar="KIND"),
-    Setting("length-mm", "length", f"centre contact length L [mm]; with a map, the length its rows cover ({DEFAULT})",
-            MM, "mm", P),
-    Setting("width-mm", "width", f"contact width W [mm]; with a map, the width its columns cover ({DEFAULT})",
-            MM, "mm", P),
-    Setting("shoulder-ratio", "shoulder_ratio", "shoulder/centre contact length, 0..2: 1 rectangle, <1 rounded "
-            f"(0 ellipse), >1 butterfly ({DEFAULT})"),
-    Setting("shape-exponent", "shape_exponent", "outline exponent m, 1..50: 2 elliptic edges, large square "
-            f"corners ({DEFAULT})"),
-    Setting("profile", "profile", f"longitudinal profile: {{choices}} ({DEFAULT})", type=str, metavar="PROFILE"),
-    Setting("exponent", "exponent", f"exponent n of 1 - |xi|^n of the power profile ({DEFAULT})"),
-    Setting("ramp", "ramp", f"trapezoid edge ramp as a share of the half length, (0, 1] ({DEFAULT})"),
-    Setting("lateral", "lateral", f"lateral profile: {{choices}}; crowned = centre high, saddle = shoulders high "
-            f"({DEFAULT})", type=str, metavar="SHAPE"),
-    Setting("lateral-strength", "lateral_strength", "lateral strength c in [0, 1]: the low side at 1 - c of the "
-            f"high side ({DEFAULT})"),
-    Setting("cop-shift", "cop_shift", f"centre of pressure ahead of the patch centre, share of L ({DEFAULT})"),
-    Setting("invert", "map_invert", f"with an image map: dark is high pressure ({DEFAULT})", type=FLAG),
-    Setting("threshold", "map_threshold", f"with a map: values <= this are no contact ({DEFAULT})"),
-)
-
-ROAD = (
-    Setting("kind", "kind", f"road surface: {{choices}} ({DEFAULT})", type=str, metavar="KIND"),
-    Setting("mpd-mm", "mpd", f"target MPD of a random/aggregate road [mm] ({DEFAULT})", MM, "mm", P),
-    Setting("wavelength-mm", "wavelength", f"sine wavelength [mm] ({DEFAULT})", MM, "mm", P),
-    Setting("amplitude-mm", "amplitude", f"sine amplitude [mm] ({DEFAULT})", MM, "mm"),
-    Setting("direction-deg", "direction", "sine wave direction from the rolling direction [deg], 0 = ridges "
-            f"across the road ({DEFAULT})", unit="deg"),
-    Setting("stone-mm", "stone_size", f"aggregate: largest stone size [mm] ({DEFAULT})", MM, "mm", P),
-    Setting("coverage", "coverage", f"aggregate: covered share, (0, 0.99] ({DEFAULT})"),
-    Setting("hurst", "hurst", f"random: Hurst exponent H, (0, 1] ({DEFAULT})"),
-    Setting("rolloff-mm", "rolloff", f"random: roll-off wavelength [mm] ({DEFAULT})", MM, "mm", P),
-    Setting("file-dx-mm", "file_spacing", "sample spacing along the road of a file without coordinates [mm]",
-            MM, "mm", P),
-    Setting("file-dy-mm", "file_lateral_spacing", "lateral sample spacing of a file without coordinates [mm] "
-            "(default the spacing along)", MM, "mm", P),
-    Setting("file-unit-mm", "file_unit", f"CSV/.npy values are in this many mm ({DEFAULT})", MM, "mm", P),
-    Setting("seed", "seed", f"random seed: the road is reproducible from it ({DEFAULT})", type=int),
-)
-
-BEDDING = (
-    Setting("stiffness", "stiffness", "Winkler bedding stiffness k [N/mm³] (default: the compound's E/h)",
-            NEWTON_PER_CUBIC_MILLIMETRE, "N/mm³"),
-    Setting("reference-percentile", "reference_percentile", "h_ref as this percentile of the road heights under "
-            f"the patch, [0, 100] ({DEFAULT})"),
-)
-
-CONTACT = (
-    Setting("contact", "contact", "texture pressure R from: winkler (a bedding, R = k*max(h - h_ref, 0)) or "
-            f"halfspace (an elastic half-space pressed on the road, solved with Tamaas) ({DEFAULT})", type=str,
-            metavar="MODEL"),
-    Setting("poisson", "poisson", f"half-space: Poisson's ratio of the tread rubber, (0, 0.5) ({DEFAULT})"),
-    Setting("contact-element-mm", "contact_element_size", "half-space: largest cell of the contact grid [mm], at "
-            "most the element size; a finer grid builds the road on it (default: the element size)", MM, "mm", P),
-)
-
-COMPOUND = (
-    Setting("tread-modulus-mpa", "modulus", f"tread modulus E [MPa] ({DEFAULT}: the paper's 520 psi)",
-            MEGAPASCAL, "MPa", P),
-    Setting("tread-density", "density", f"tread mass density [kg/m³] ({DEFAULT})", 1.0, "kg/m³", P),
-    Setting("tread-depth-mm", "depth", f"tread depth h [mm] ({DEFAULT}: the paper's 0.3 in)", MM, "mm", P),
-)
+def _number_text(kind):
+    def parse(text):
+        try:
+            return kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {'an integer' if kind is int else 'a number'}, "
+                                             f"got {text!r}") from None
+    parse.__name__ = kind.__name__  # argparse names the type in its message
+    return parse
 
 
-#: The belt's options (`treadex response`, `treadex design`): --belt-STEM sets belt.FIELD (SI; lengths in mm).
-BELT = (
-    Setting("radius-mm", "radius", "belt radius R [mm] (default: the tread band's circumference / 2π)",
-            MM, "mm"),
-    Setting("width-mm", "width", "belt width b [mm] (default: the tread width)", MM, "mm"),
-    Setting("mass-per-area", "mass_per_area", f"mass per area m'' [kg/m²] ({DEFAULT})", unit="kg/m²"),
-    Setting("bending-x", "bending_x", f"circumferential bending stiffness B_x [N·m] ({DEFAULT})", unit="N·m"),
-    Setting("bending-y", "bending_y", f"lateral bending stiffness B_y [N·m] ({DEFAULT})", unit="N·m"),
-    Setting("bending-xy", "bending_xy", f"twisting bending stiffness B_xy [N·m] ({DEFAULT})", unit="N·m"),
-    Setting("tension-x", "tension_x", f"circumferential tension T_x [N/m] ({DEFAULT})", unit="N/m"),
-    Setting("tension-y", "tension_y", f"lateral tension T_y [N/m] ({DEFAULT})", unit="N/m"),
-    Setting("foundation", "foundation", f"foundation stiffness per area s [N/m³] ({DEFAULT})", unit="N/m³"),
-    Setting("loss-factor", "loss_factor", f"loss factor η ({DEFAULT})"),
-    Setting("loss-exponent", "loss_exponent", f"η(f) = η·(f/f_ref)^exponent, [-1, 1] ({DEFAULT})"),
-    Setting("loss-reference-hz", "loss_reference_frequency", f"f_ref of the loss law [Hz] ({DEFAULT})", unit="Hz"),
-    Setting("fmax", "upper_frequency", f"upper frequency of the outputs [Hz] ({DEFAULT})", unit="Hz"),
-    Setting("mode-cutoff", "mode_cutoff", f"modes up to this natural frequency are summed [Hz] ({DEFAULT})",
-            unit="Hz"),
-    Setting("point-lateral-mm", "point_lateral", f"lateral position of the output points [mm] ({DEFAULT})",
-            MM, "mm"),
-    Setting("radiation-length-mm", "radiation_length", "arc of the belt counted by the radiated-power proxy "
-            f"[mm] ({DEFAULT})", MM, "mm"),
-    Setting("radiation-efficiency", "radiation_efficiency", f"radiation efficiency σ ({DEFAULT})"),
-    Setting("horn-gain-db", "horn_gain_db", f"horn-effect gain of the radiated power [dB] ({DEFAULT})", unit="dB"),
-    Setting("rotation", "rotation", "the belt's material moves through the patch: its waves are Doppler-shifted by "
-            f"±n·V/R (kinematics only) ({DEFAULT})", type=FLAG),
-)
+def declared_options(part):
+    """The options of every design field whose declaration gives a command-line stem in ``part``.
+
+    ``part`` is a section's name ("tread", "footprint", "road", "operating", "analysis",
+    "compound", "belt") or a field's ``cli_part`` ("bedding", "contact"). The help, the
+    unit, the type and the choices all come from :func:`core._settings.setting`.
+    """
+    from ..design import design_fields
+    from ..units import display_unit
+
+    options = []
+    for f in design_fields():
+        spec = f.spec
+        if not spec["cli"] or (spec["cli_part"] or f.section) != part:
+            continue
+        doc = spec["doc"].rstrip(".").replace("%", "%%")  # argparse formats help with %
+        kind = spec["kind"]
+        if kind is bool:
+            options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=FLAG))
+            continue
+        if kind is str:
+            metavar = f.name.upper() if spec["choices"] is None else "|".join(spec["choices"])
+            options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=str, metavar=metavar))
+            continue
+        unit, scale = display_unit(spec["quantity"] or "plain", "SI")
+        shown = f" [{unit}]".replace("%", "%%") if unit else ""
+        us = {}
+        if spec["cli_us"]:
+            us_unit, us_scale = display_unit(spec["quantity"], "US")
+            us = dict(us_stem=spec["cli_us"], us_scale=us_scale, us_unit=us_unit)
+        options.append(Setting(spec["cli"], f.name, f"{doc}{shown} ({DEFAULT})", scale, unit, _number_text(kind),
+                               **us))
+    return tuple(options)
 
 
 def _dest(prefix, stem):
@@ -196,8 +113,13 @@ def _add(parser, settings, prefix, section):
             kwargs["action"] = argparse.BooleanOptionalAction
         else:
             kwargs.update(type=s.type, metavar=s.metavar)
-        action = parser.add_argument(f"--{prefix}{s.stem}", **kwargs)
+        target = parser.add_mutually_exclusive_group() if s.us_stem else parser
+        action = target.add_argument(f"--{prefix}{s.stem}", **kwargs)
         action.design_field = (section, s.field, s.scale, s.unit)
+        if s.us_stem:
+            us = target.add_argument(f"--{prefix}{s.us_stem}", dest=_dest(prefix, s.us_stem), default=None,
+                                     type=s.type, help=f"as --{prefix}{s.stem}, in {s.us_unit}")
+            us.design_field = (section, s.field, s.us_scale, s.us_unit)
 
 
 def _probe(text):
@@ -214,7 +136,7 @@ def add_tread_options(parser, saved=False):
     if saved:
         parser.add_argument("--tread", metavar="tread.npz",
                             help="a saved TreadPattern (`treadex tread --out`) instead of SOURCE: T and IT as saved")
-    _add(parser, TREAD, "", "tread")
+    _add(parser, declared_options("tread"), "", "tread")
     parser.add_argument("--annotations", metavar="A.json", default=None,
                         help="rib-height annotations (points → ratios; default: the pattern's own)")
     around = parser.add_mutually_exclusive_group()
@@ -226,23 +148,24 @@ def add_tread_options(parser, saved=False):
 
 def add_footprint_options(parser, prefix=""):
     """The options that define G (``--patch-…`` in ``treadex roll``)."""
-    _add(parser, FOOTPRINT, prefix, "footprint")
+    _add(parser, declared_options("footprint"), prefix, "footprint")
     parser.add_argument(f"--{prefix}map", dest=_dest(prefix, "map"), metavar="FILE", default=None,
                         help="measured pressure map: CSV grid or grey image (makes the footprint measured)")
 
 
 def add_road_options(parser, prefix=""):
     """The options that define the road texture (``--road-…`` in ``treadex roll``)."""
-    _add(parser, ROAD, prefix, "road")
+    _add(parser, declared_options("road"), prefix, "road")
     parser.add_argument(f"--{prefix}file", dest=_dest(prefix, "file"), metavar="F", default=None,
                         help="road height file with the file kind: .csv (grid, x,y,z or x,z profile), .npy or .crg")
 
 
 def add_bedding_options(parser, density=True):
     """The bedding (``--stiffness``, ``--reference-percentile``), contact model and compound options."""
-    _add(parser, BEDDING, "", "road")
-    _add(parser, CONTACT, "", "road")
-    _add(parser, COMPOUND if density else tuple(s for s in COMPOUND if s.field != "density"), "", "compound")
+    _add(parser, declared_options("bedding"), "", "road")
+    _add(parser, declared_options("contact"), "", "road")
+    compound = declared_options("compound")
+    _add(parser, compound if density else tuple(s for s in compound if s.field != "density"), "", "compound")
 
 
 def add_design_options(parser):
@@ -257,26 +180,27 @@ def add_design_options(parser):
                      help="start from this project (saved by the app or `treadex design`); the options given "
                      "override it, and a SOURCE or --tread replaces its tread. Without it, SOURCE (or --tread), "
                      "the load and the speed are required")
-    load = run.add_mutually_exclusive_group()
-    load.add_argument("--load-n", type=positive, help="wheel load [N] (required unless --project gives it)")
-    load.add_argument("--load-lbf", type=positive, help="wheel load [lbf]")
-    speed = run.add_mutually_exclusive_group()
-    speed.add_argument("--speed-kmh", type=positive, help="rolling speed [km/h] (required unless --project gives it)")
-    speed.add_argument("--speed-mph", type=positive, help="rolling speed [mph]")
+    _add(run, declared_options("operating"), "", "operating")
     length = run.add_mutually_exclusive_group()
     length.add_argument("--revolutions", type=positive, help=f"run length in wheel revolutions ({DEFAULT})"
                         ).design_field = ("operating", "revolutions", 1.0, "")
     length.add_argument("--distance-m", type=positive, help="run length [m]")
     length.add_argument("--duration-s", type=positive, help="run length [s]")
-    fmax = run.add_argument("--fmax", type=positive, help="upper frequency of interest [Hz]: warns when Nyquist or "
-                            f"the quasi-static limit lies below ({DEFAULT})")
-    fmax.design_field = ("analysis", "upper_frequency", 1.0, "Hz")
+    _add(run, declared_options("analysis"), "", "analysis")
     run.add_argument("--probe", type=_probe, action="append", default=None, metavar="ROW,COL",
                      help="follow the force of this patch element (row 0 = leading edge); repeatable; replaces "
                      "the project's probes")
-    run.add_argument("--start-row", type=int, help=f"tread row at the leading edge at t = 0 ({DEFAULT})"
-                     ).design_field = ("operating", "start_row", 1.0, "")
     add_units_option(run, default=None, help="unit system of the printed values (default: the project's, else si)")
+    add_set_option(parser)
+
+
+def add_set_option(parser):
+    """``--set PATH=VALUE``, repeatable: any field of the design, applied after every other option."""
+    parser.add_argument("--set", dest="set_fields", action="append", default=None, metavar="PATH=VALUE",
+                        help="set any design field by its dotted path, after the other options; a unit suffix types "
+                        "it in that unit (road.mpd_mm=1.2, operating.load_lbf=900, operating.speed_mph=50); "
+                        "none clears an optional field, true/false a switch, JSON a list "
+                        "(analysis.probes=[[10,20]]); repeatable (`treadex design --schema` lists every field)")
 
 
 def add_belt_options(parser):
@@ -284,7 +208,7 @@ def add_belt_options(parser):
     parser.add_argument("--belt", choices=("plate", "ring"), default=None,
                         help="belt model: plate (lateral modes) or ring (laterally uniform) (default: the project's, "
                         "else plate)")
-    _add(parser, BELT, "belt-", "belt")
+    _add(parser, declared_options("belt"), "belt-", "belt")
 
 
 # --------------------------------------------------------------------------- reading the options
@@ -305,28 +229,21 @@ def check_in_option_unit(flag, value, spec, scale=1.0, unit=""):
         return value
     if not isinstance(value, (int, float)) or isinstance(value, bool):
         return value
-    u = f" {unit}" if unit else ""
-    if not math.isfinite(value):
-        raise TreadexError(f"{flag}: must be finite, got {value}")
-    from .._settings import range_rule
+    from ..design.edit import check_typed
 
-    low = None if spec["low"] is None else spec["low"] / scale
-    high = None if spec["high"] is None else spec["high"] / scale
-    rule = range_rule(value, low, high, spec["low_open"], spec["high_open"], u)
-    if rule:
-        raise TreadexError(f"{flag}: {rule}, got {value:g}{u}")
-    return value
+    return check_typed(flag, value, spec, scale, unit)
 
 
 def _given(args, settings, prefix, cls):
     """{field: SI value} of the ``settings`` given on the command line, each checked as typed."""
     changes = {}
     for s in settings:
-        value = getattr(args, _dest(prefix, s.stem), None)
-        if value is None:
-            continue
-        check_in_option_unit(f"--{prefix}{s.stem}", value, _spec(cls, s.field), s.scale, s.unit)
-        changes[s.field] = value * s.scale if s.scale != 1.0 else value
+        for stem, scale, unit in ((s.stem, s.scale, s.unit), (s.us_stem, s.us_scale, s.us_unit)):
+            value = getattr(args, _dest(prefix, stem), None) if stem else None
+            if value is None:
+                continue
+            check_in_option_unit(f"--{prefix}{stem}", value, _spec(cls, s.field), scale, unit)
+            changes[s.field] = value * scale if scale != 1.0 else value
     return changes
 
 
@@ -355,7 +272,7 @@ def tread_from_args(args, base=None):
     """
     from ..design import TreadDesign
 
-    changes = _given(args, TREAD, "", TreadDesign)
+    changes = _given(args, declared_options("tread"), "", TreadDesign)
     if any(k in changes for k in ("width", "length", "resolution")):
         for key in ("width", "length", "resolution"):  # a new scale replaces the whole old one
             changes.setdefault(key, None)
@@ -417,7 +334,7 @@ def footprint_from_args(args, base=None, prefix=""):
     from ..design import FootprintDesign
 
     base = FootprintDesign() if base is None else base
-    changes = _given(args, FOOTPRINT, prefix, FootprintDesign)
+    changes = _given(args, declared_options("footprint"), prefix, FootprintDesign)
     flag = lambda stem: f"--{prefix}{stem}"  # noqa: E731 - the option's name as the user typed it
     map_path = getattr(args, _dest(prefix, "map"))
     if map_path:
@@ -443,12 +360,14 @@ def road_from_args(args, base=None, prefix=""):
     from ..design import RoadDesign
 
     base = RoadDesign() if base is None else base
-    contact = _given(args, CONTACT, "", RoadDesign)
-    changes = _given(args, ROAD, prefix, RoadDesign) | _given(args, BEDDING, "", RoadDesign) | contact
+    contact_options = declared_options("contact")
+    contact = _given(args, contact_options, "", RoadDesign)
+    changes = (_given(args, declared_options("road"), prefix, RoadDesign)
+               | _given(args, declared_options("bedding"), "", RoadDesign) | contact)
     flag = lambda stem: f"--{prefix}{stem}"  # noqa: E731 - the option's name as the user typed it
     if changes.get("contact", base.contact) == "winkler":
-        for s in CONTACT[1:]:
-            if s.field in contact:
+        for s in contact_options:
+            if s.field != "contact" and s.field in contact:
                 raise TreadexError(f"--{s.stem}: is used only by --contact halfspace (the contact model is winkler)")
     kind = changes.get("kind", base.kind)
     file_path = getattr(args, _dest(prefix, "file"))
@@ -469,12 +388,7 @@ def compound_from_args(args, base=None):
     from ..rolling.run import TreadCompound
 
     base = TreadCompound() if base is None else base
-    changes = {}
-    for s in COMPOUND:
-        value = getattr(args, _dest("", s.stem), None)
-        if value is not None:
-            changes[s.field] = value * s.scale
-    return _replace(base, changes)
+    return _replace(base, _given(args, declared_options("compound"), "", TreadCompound))
 
 
 def load_project(path, flag="--project"):
@@ -499,7 +413,7 @@ def belt_from_args(args, design):
     """``design`` with the belt options given applied (each checked as typed); unchanged without belt options."""
     from ..design import BeltDesign
 
-    changes = {f"belt.{name}": value for name, value in _given(args, BELT, "belt-", BeltDesign).items()}
+    changes = {f"belt.{name}": value for name, value in _given(args, declared_options("belt"), "belt-", BeltDesign).items()}
     if getattr(args, "belt", None) is not None:
         changes["belt.model"] = args.belt
     return design.replace(changes) if changes else design
@@ -516,9 +430,11 @@ def design_from_args(args):
 
     project = load_project(args.project) if args.project else None
     if project is None:
-        if args.load_n is None and args.load_lbf is None:
+        set_paths = [text.partition("=")[0].strip() for text in getattr(args, "set_fields", None) or ()]
+        if args.load_n is None and args.load_lbf is None and not any(p.startswith("operating.load") for p in set_paths):
             raise TreadexError("load: give --load-n or --load-lbf (or --project)")
-        if args.speed_kmh is None and args.speed_mph is None:
+        if (args.speed_kmh is None and args.speed_mph is None
+                and not any(p.startswith("operating.speed") for p in set_paths)):
             raise TreadexError("speed: give --speed-kmh or --speed-mph (or --project)")
     base = project or Design()
     changes = {
@@ -527,33 +443,19 @@ def design_from_args(args):
         "road": road_from_args(args, base.road, "road-"),
         "compound": compound_from_args(args, base.compound),
     }
-    # each value checked as typed, so that a refusal reads in the option's own unit
-    for flag, value, field, scale, unit in (("--load-n", args.load_n, "load", 1.0, "N"),
-                                            ("--load-lbf", args.load_lbf, "load", POUND_FORCE, "lbf"),
-                                            ("--speed-kmh", args.speed_kmh, "speed", KMH, "km/h"),
-                                            ("--speed-mph", args.speed_mph, "speed", MPH, "mph"),
-                                            ("--revolutions", args.revolutions, "revolutions", 1.0, ""),
-                                            ("--distance-m", args.distance_m, "distance", 1.0, "m"),
-                                            ("--duration-s", args.duration_s, "duration", 1.0, "s")):
-        if value is not None:
-            check_in_option_unit(flag, value, _spec(OperatingDesign, field), scale, unit)
-    if args.load_n is not None:
-        changes["operating.load"] = args.load_n
-    elif args.load_lbf is not None:
-        changes["operating.load"] = args.load_lbf * POUND_FORCE
-    if args.speed_kmh is not None:
-        changes["operating.speed"] = args.speed_kmh * KMH
-    elif args.speed_mph is not None:
-        changes["operating.speed"] = args.speed_mph * MPH
+    changes |= {f"operating.{k}": v for k, v in _given(args, declared_options("operating"), "",
+                                                          OperatingDesign).items()}
+    changes |= {f"analysis.{k}": v for k, v in _given(args, declared_options("analysis"), "",
+                                                         AnalysisDesign).items()}
+    for flag, value, field in (("--revolutions", args.revolutions, "revolutions"),
+                               ("--distance-m", args.distance_m, "distance"),
+                               ("--duration-s", args.duration_s, "duration")):
+        if value is not None:  # checked as typed, so that a refusal reads in the option's own unit
+            check_in_option_unit(flag, value, _spec(OperatingDesign, field), 1.0, "m" if field == "distance"
+                                 else "s" if field == "duration" else "")
     run_length = {"revolutions": args.revolutions, "distance": args.distance_m, "duration": args.duration_s}
     if any(v is not None for v in run_length.values()):
         changes |= {f"operating.{k}": v for k, v in run_length.items()}
-    if args.start_row is not None:
-        check_in_option_unit("--start-row", args.start_row, _spec(OperatingDesign, "start_row"))
-        changes["operating.start_row"] = args.start_row
-    if args.fmax is not None:
-        check_in_option_unit("--fmax", args.fmax, _spec(AnalysisDesign, "upper_frequency"), unit="Hz")
-        changes["analysis.upper_frequency"] = args.fmax
     if args.probe is not None:
         for row, col in args.probe:
             if row < 0 or col < 0:
@@ -561,4 +463,14 @@ def design_from_args(args):
         changes["analysis.probes"] = tuple(args.probe)
     if args.units is not None:
         changes["units"] = args.units.upper()
-    return base.replace(changes)
+    return apply_set_options(args, base.replace(changes))
+
+
+def apply_set_options(args, design):
+    """``design`` with the ``--set PATH=VALUE`` assignments applied in order (each checked as typed)."""
+    from ..design.edit import parse_assignment
+
+    for text in getattr(args, "set_fields", None) or ():
+        path, value = parse_assignment(text, where="--set")
+        design = design.replace(path, value)
+    return design

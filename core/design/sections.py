@@ -1,67 +1,35 @@
-"""The design: one immutable, serialisable description of everything that determines a result.
+"""The sections of a design: every field declared once, with its unit, range, label, help and faces.
 
-A :class:`Design` holds, in SI, the tread source (a library pattern, or image bytes
-with their SHA-256) with its segmentation, annotations and pitch layout; the
-footprint (parametric, or a measured map's bytes); the road (a generator with its
-parameters and seed, or a height file's bytes) and how its heights become the
-texture pressure R (a Winkler bedding or an elastic half-space); the operating
-point; the compound; the analysis options; the tread section of the FE mechanics; and
-the belt that the excitation drives (:mod:`core.response`, read by :func:`core.simulation.respond`).
-:func:`core.simulation.simulate` is the one path from a design to its result, so the
-same design gives the same numbers in the app, the command line, the report and scripts.
-
-``Design.to_json()`` / ``Design.from_json()`` *is* the ``.treadex.json`` project
-format (version 2; version 1 files, written by the app before designs existed,
-are read too). ``design.replace("road.seed", 3)`` takes dotted field paths and
-``design.key`` is a SHA-256 of the canonical JSON and the input files' bytes.
-
-A tread field left ``None`` takes its value from the source: the library
-pattern's metadata, or the pipeline's default for an uploaded image (see
-:meth:`TreadDesign.resolved`).
-
-Examples
---------
->>> d = Design().replace("road.seed", 3)
->>> d.road.seed, d.operating.load
-(3, 4000.0)
->>> Design.from_json(d.to_json()) == d
-True
->>> Design.from_json(d.to_json()).key == d.key
-True
+Each field's :func:`~core._settings.setting` is the one source of what the design
+accepts, what the command line offers (``cli``), what the app shows (``app``,
+``form``, soft bounds) and what the JSON Schema says (:mod:`core.design.schema`).
+All values are SI. A tread field left ``None`` takes its value from the source:
+the library pattern's metadata, or the pipeline's default for an uploaded image
+(see :meth:`TreadDesign.resolved`).
 """
 
 import dataclasses
 import functools
 import hashlib
-import json
-from dataclasses import dataclass, field
-from functools import cached_property
+import math
+from dataclasses import dataclass
 from pathlib import Path
 
-from . import paper
-from ._settings import Section, canonical_digest, dataclass_from_dict, encode, setting
-from .embedded import EmbeddedFile
-from .errors import TreadexError, describe
-from .jsonfile import parse_json
-from .mechanics.section import TreadSection
-from .response.belt import MODELS as BELT_MODELS, Belt
-from .road.halfspace import DEFAULT_POISSON
-from .road.pressure import DEFAULT_PERCENTILE
-from .rolling.run import TreadCompound
-from .tread.image import CLEANUP_AREA
-from .tread.geometry import CROP_MODES
-from .tread.segmentation import METHODS as SEGMENTATION_METHODS
-from .tread.rib_factor import LAW_NAMES
-from .units import KMH
+from .. import paper
+from .._settings import Section, encode, setting
+from ..embedded import EmbeddedFile
+from ..errors import TreadexError
+from ..mechanics.section import TreadSection
+from ..response.belt import MODELS as BELT_MODELS, Belt
+from ..road.halfspace import DEFAULT_POISSON
+from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness
+from ..rolling.run import TreadCompound
+from ..tread.geometry import CROP_MODES
+from ..tread.image import CLEANUP_AREA
+from ..tread.rib_factor import LAW_NAMES
+from ..tread.segmentation import METHODS as SEGMENTATION_METHODS
+from ..units import KMH
 
-#: ``format`` tag of project files.
-FORMAT = "treadex-project"
-#: Version of the project format this treadex writes (it reads 1 and 2).
-VERSION = 2
-#: Largest project file read [bytes] (embedded files included).
-MAX_PROJECT_BYTES = 64 * 1024 * 1024
-#: Deepest nesting of JSON objects and lists a project file may have.
-MAX_NESTING = 12
 #: Plausible ranges of the operating point (a physical bound, not a numerical one: beyond them an input is a
 #: typing slip). Wheel load from 1 N to 1 MN (aircraft and mining tires carry some 0.3 MN) [N].
 MIN_LOAD, MAX_LOAD = 1.0, 1e6
@@ -71,6 +39,8 @@ MIN_SPEED, MAX_SPEED = 0.1 * KMH, 500 * KMH
 MAX_REVOLUTIONS, MAX_DISTANCE, MAX_DURATION = 1000.0, 10e3, 3600.0
 #: Upper frequency of interest up to 100 kHz (the paper's band is 2.5 kHz) [Hz].
 MAX_FREQUENCY = 1e5
+#: Largest random seed: the largest integer a JSON reader and a browser hold exactly (2**53 - 1).
+MAX_SEED = 2**53 - 1
 
 #: Road kinds and the parameters each one reads.
 ROAD_KINDS = {
@@ -87,9 +57,9 @@ BANDS = ("tire_size", "circumference", "image")
 LONGITUDINAL_PROFILES = ("uniform", "parabolic", "power", "half-sine", "trapezoid")
 LATERAL_PROFILES = ("flat", "crowned", "saddle")
 UNIT_SYSTEMS = ("SI", "US")
+_MM = 1e-3
 
 
-# --------------------------------------------------------------------------- sections
 @dataclass(frozen=True)
 class TreadDesign(Section):
     """The tread: its source and how its image becomes T and IT (SI).
@@ -103,41 +73,58 @@ class TreadDesign(Section):
     image: EmbeddedFile = setting(None, kind="file", optional=True, doc="An uploaded tread image's bytes.")
     saved: EmbeddedFile = setting(None, kind="file", optional=True,
                                   doc="A saved TreadPattern (.npz from `treadex tread --out`): T and IT as they are.")
-    width: float = setting(None, "m", low=0.0, low_open=True, optional=True, doc="Lateral width of the image.")
-    length: float = setting(None, "m", low=0.0, low_open=True, optional=True,
-                            doc="Circumferential length of the image.")
-    resolution: float = setting(None, "1/m", low=0.0, low_open=True, optional=True,
-                                doc="Pixels per metre, instead of width and length.")
-    element_size: float = setting(1e-3, "m", low=0.0, low_open=True, doc="Element size of the computation grid.")
-    method: str = setting(None, kind=str, choices=SEGMENTATION_METHODS, optional=True,
+    width: float = setting(None, "m", low=0.0, low_open=True, optional=True, soft=(50 * _MM, 400 * _MM),
+                           step=1 * _MM, label="Image width", cli="width-mm", app="basic", shown=0.16,
+                           doc="Lateral width of the image (default: the pattern's).")
+    length: float = setting(None, "m", low=0.0, low_open=True, optional=True, soft=(10 * _MM, 400 * _MM),
+                            step=1 * _MM, label="Image length", cli="length-mm", app="basic", shown=0.03,
+                            doc="Circumferential length of the image (default: the pattern's).")
+    resolution: float = setting(None, "1/m", low=0.0, low_open=True, optional=True, cli="px-per-mm",
+                                doc="Pixels per length, instead of width and length.")
+    element_size: float = setting(1e-3, "m", low=0.0, low_open=True, soft=(0.5 * _MM, 4 * _MM), step=0.25 * _MM,
+                                  cli="element-mm", app="basic",
+                                  doc="Element size of the computation grid (the paper's discretisation).")
+    method: str = setting(None, kind=str, choices=SEGMENTATION_METHODS, optional=True, label="Segmentation",
+                          cli="method", app="basic", shown="otsu",
                           doc="Segmentation: otsu (one global threshold), local (flattened light, Sauvola), ridge "
                               "(dark groove lines, photographs) or auto (the best by quality); None: the pattern's, "
                               "else otsu.")
-    threshold: float = setting(None, low=0.0, high=1.0, optional=True,
-                               doc="Grey threshold in [0, 1] (None: the method's own; local and ridge: of the "
-                                   "flattened grey; a depth map: its contact level).")
-    invert: bool = setting(None, kind=bool, optional=True, doc="Dark pixels are contact.")
-    depth_map: bool = setting(None, kind=bool, optional=True, doc="Grey is rubber height over tread depth.")
-    cleanup_area: float = setting(CLEANUP_AREA, "m^2", low=0.0, doc="Specks and holes up to this area are removed.")
-    deskew: bool = setting(None, kind=bool, optional=True,
+    threshold: float = setting(None, low=0.0, high=1.0, optional=True, step=0.01, cli="threshold", app="basic",
+                               shown=0.5,
+                               doc="Grey threshold in [0, 1] separating contact and groove (None: the method's own; "
+                                   "local and ridge: of the flattened grey; a depth map: its contact level).")
+    invert: bool = setting(None, kind=bool, optional=True, cli="invert", app="basic", shown=False,
+                           doc="Dark pixels are contact (ink footprints).")
+    depth_map: bool = setting(None, kind=bool, optional=True, cli="depth-map", app="basic", shown=False,
+                              doc="Grey is rubber height over tread depth (1 contact, 0 groove floor).")
+    cleanup_area: float = setting(CLEANUP_AREA, "m^2", low=0.0, cli="cleanup-mm2",
+                                  doc="Specks and holes up to this area are removed.")
+    deskew: bool = setting(None, kind=bool, optional=True, cli="deskew", app="basic", shown=False,
                            doc="Turn the image to the rolling direction of its circumferential grooves first.")
-    crop: str = setting(None, kind=str, choices=CROP_MODES, optional=True,
+    crop: str = setting(None, kind=str, choices=CROP_MODES, optional=True, cli="crop", app="basic", shown="none",
                         doc="auto: drop the background margins around the tread band (width and length are then "
                             "the band's); none.")
     strokes: tuple = setting((), kind="strokes",
                              doc="Brush corrections, in order: paint (contact) or erase (groove) strokes with a width "
                                  "[m] along points [along, across] [m] of the analysed image.")
-    it_threshold: float = setting(0.5, low=0.0, high=1.0, low_open=True, doc="Contact fraction at which IT = 1.")
-    rib_factor_law: str = setting("paper", kind=str, choices=LAW_NAMES, doc="Law giving T of a non-contacting rib.")
     annotations: tuple = setting(None, kind="annotations", optional=True,
                                  doc="Rib-height ratios keyed by points [m] (None: the pattern's own).")
-    band: str = setting(None, kind=str, choices=BANDS, optional=True,
+    band: str = setting(None, kind=str, choices=BANDS, optional=True, label="Band length from", app="advanced",
+                        shown="tire_size",
                         doc="How the band circumference is found: tire_size, circumference, or image (the image "
                             "repeated, or the pitch sequence laid out at the image's pitch lengths).")
-    tire_size: str = setting(None, kind=str, optional=True, doc="ISO metric tire size giving the circumference.")
-    circumference: float = setting(None, "m", low=0.0, low_open=True, optional=True, doc="Band circumference.")
-    pitch_sequence: str = setting(None, kind=str, optional=True,
-                                  doc="Pitch letters around the circumference ('' repeats the image).")
+    tire_size: str = setting(None, kind=str, optional=True, app="advanced", shown="205/55R16",
+                             doc="ISO metric tire size giving the circumference.")
+    circumference: float = setting(None, "m", low=0.0, low_open=True, optional=True, soft=(0.5, 3.0), app="advanced",
+                                   shown=1.985, doc="Tread band circumference.")
+    pitch_sequence: str = setting(None, kind=str, optional=True, cli="pitch-sequence", app="advanced", shown="",
+                                  doc="Pitch letters around the circumference, e.g. SMLLMS ('' repeats the image; an "
+                                      "image needs a tire size or a circumference with it).")
+    rib_factor_law: str = setting("paper", kind=str, choices=LAW_NAMES, cli="rib-law", app="advanced",
+                                  doc="Law giving T of a non-contacting rib from its height ratio.")
+    it_threshold: float = setting(0.5, low=0.0, high=1.0, low_open=True, step=0.05, label="IT threshold",
+                                  cli="it-threshold", app="advanced",
+                                  doc="Contact share of an element at which its IT is 1.")
     image_pitches: tuple = setting(None, "m", kind="lengths", optional=True,
                                    doc="Lengths of the pitches the image holds.")
     image_pitch_letters: str = setting(None, kind=str, optional=True, doc="Letters of the image's pitches.")
@@ -148,7 +135,7 @@ class TreadDesign(Section):
             raise TreadexError(f"tread: give one source (a library pattern, an image or a saved pattern), "
                                f"got {' and '.join(sources) or 'none'}")
         if self.pattern is not None:
-            from .tread.library import list_patterns
+            from ..tread.library import list_patterns
 
             names = list_patterns()
             if self.pattern not in names:
@@ -158,20 +145,9 @@ class TreadDesign(Section):
         if self.resolution is not None and (self.width is not None or self.length is not None):
             raise TreadexError("tread.resolution: give either the pixels per metre or the image width/length")
         if self.tire_size is not None:
-            from .tread.pitch import tire_circumference
+            from ..tread.pitch import tire_circumference
 
             tire_circumference(self.tire_size)  # refuses a bad size now, naming it
-
-    def to_dict(self, embed=True):
-        """The section's JSON values; the segmentation fields that came after version 2's first files are left out
-        at their defaults, so the projects and design keys written before them stay as they were."""
-        out = super().to_dict(embed)
-        for name in ("method", "deskew", "crop"):
-            if out[name] is None:
-                del out[name]
-        if not out["strokes"]:
-            del out["strokes"]
-        return out
 
     @classmethod
     def from_image(cls, filename, data, **settings):
@@ -258,7 +234,7 @@ class TreadDesign(Section):
 
 @functools.lru_cache(maxsize=64)
 def _library_defaults(name):
-    from .tread.library import pattern_metadata, pattern_options
+    from ..tread.library import pattern_metadata, pattern_options
 
     _, options = pattern_options(name)
     meta = pattern_metadata(name)
@@ -276,7 +252,7 @@ def _library_defaults(name):
 @functools.lru_cache(maxsize=64)
 def library_image_digest(name, _stamp=None):
     """SHA-256 of a library pattern's image (part of a design's key)."""
-    from .tread.library import pattern_metadata
+    from ..tread.library import pattern_metadata
 
     return hashlib.sha256(Path(pattern_metadata(name)["image_path"]).read_bytes()).hexdigest()
 
@@ -287,21 +263,37 @@ class FootprintDesign(Section):
 
     _name = "footprint"
 
-    kind: str = setting("parametric", kind=str, choices=("parametric", "measured"), doc="Parametric or measured G.")
-    length: float = setting(0.14, "m", low=0.0, low_open=True,
+    kind: str = setting("parametric", kind=str, choices=("parametric", "measured"), cli="kind", app="basic",
+                        doc="Parametric footprint, or a measured pressure map (a CSV grid or an image).")
+    length: float = setting(0.14, "m", low=0.0, low_open=True, soft=(60 * _MM, 300 * _MM), step=1 * _MM,
+                            label="Contact length", cli="length-mm", app="basic",
                             doc="Centre contact length L (or the length a measured map covers).")
-    width: float = setting(0.14, "m", low=0.0, low_open=True, doc="Contact width W (at most the tread width).")
-    shoulder_ratio: float = setting(1.0, low=0.0, high=2.0, doc="Shoulder-to-centre contact length.")
-    shape_exponent: float = setting(2.0, low=1.0, high=50.0, doc="Outline (Lamé) exponent.")
-    profile: str = setting("parabolic", kind=str, choices=LONGITUDINAL_PROFILES, doc="Longitudinal family of G.")
-    exponent: float = setting(2.0, low=0.1, high=50.0, doc="Exponent n of the power profile.")
-    ramp: float = setting(0.2, low=0.0, high=1.0, low_open=True, doc="Trapezoid edge ramp (share of half length).")
-    lateral: str = setting("flat", kind=str, choices=LATERAL_PROFILES, doc="Lateral shape of G.")
-    lateral_strength: float = setting(0.0, low=0.0, high=1.0, doc="Strength of the lateral shape.")
-    cop_shift: float = setting(0.0, low=-0.5, high=0.5, doc="Centre of pressure ahead of the centre, share of L.")
+    width: float = setting(0.14, "m", low=0.0, low_open=True, soft=(60 * _MM, 300 * _MM), step=1 * _MM,
+                           label="Contact width", cli="width-mm", app="basic",
+                           doc="Contact width W, at most the tread width (or the width a measured map covers).")
+    shoulder_ratio: float = setting(1.0, low=0.0, high=2.0, step=0.05, cli="shoulder-ratio", app="basic",
+                                    doc="Shoulder-to-centre contact length (1 rectangle, < 1 rounded, 0 ellipse, "
+                                        "> 1 butterfly).")
+    shape_exponent: float = setting(2.0, low=1.0, high=50.0, soft=(1.0, 10.0), step=0.5, cli="shape-exponent",
+                                    app="advanced", doc="Outline (Lamé) exponent m: 2 elliptic edges, large square corners.")
+    profile: str = setting("parabolic", kind=str, choices=LONGITUDINAL_PROFILES, label="Longitudinal profile",
+                           cli="profile", app="basic", doc="Longitudinal family of G.")
+    exponent: float = setting(2.0, low=0.1, high=50.0, soft=(0.5, 10.0), step=0.1, cli="exponent", app="basic",
+                              doc="Exponent n of 1 - |xi|^n of the power profile.")
+    ramp: float = setting(0.2, low=0.0, high=1.0, low_open=True, step=0.01, cli="ramp", app="advanced",
+                          doc="Edge ramp of the trapezoid profile as a share of the half length.")
+    lateral: str = setting("flat", kind=str, choices=LATERAL_PROFILES, label="Lateral shape", cli="lateral",
+                           app="basic", doc="Lateral shape of G: crowned = centre high, saddle = shoulders high.")
+    lateral_strength: float = setting(0.0, low=0.0, high=1.0, step=0.05, cli="lateral-strength", app="basic",
+                                      doc="Strength c of the lateral shape: the low side at 1 - c of the high side.")
+    cop_shift: float = setting(0.0, low=-0.5, high=0.5, soft=(-0.1, 0.1), step=0.005, label="CoP shift",
+                               cli="cop-shift", app="basic",
+                               doc="Centre of pressure ahead of the patch centre, as a share of L.")
     map: EmbeddedFile = setting(None, kind="file", optional=True, doc="Measured pressure map (CSV grid or image).")
-    map_invert: bool = setting(False, kind=bool, doc="Measured image: dark is high pressure.")
-    map_threshold: float = setting(0.0, low=0.0, doc="Measured map: values at or below are no contact.")
+    map_invert: bool = setting(False, kind=bool, cli="invert", app="advanced",
+                               doc="Measured image: dark is high pressure.")
+    map_threshold: float = setting(0.0, low=0.0, soft=(0.0, 1.0), cli="threshold", app="advanced",
+                                   doc="Measured map: values at or below are no contact.")
 
     def _check(self):
         if self.kind == "measured" and self.map is None:
@@ -314,34 +306,56 @@ class RoadDesign(Section):
 
     _name = "road"
 
-    kind: str = setting("random", kind=str, choices=tuple(ROAD_KINDS), doc="Road texture model, or a height file.")
-    mpd: float = setting(0.8e-3, "m", low=0.0, low_open=True, high=0.05,
-                         doc="Target mean profile depth (ISO 13473-1).")
-    seed: int = setting(1, kind=int, low=0, high=2**63 - 1, doc="Random seed (the road is reproducible from it).")
-    wavelength: float = setting(10e-3, "m", low=0.0, low_open=True, high=10.0,
+    kind: str = setting("random", kind=str, choices=tuple(ROAD_KINDS), cli="kind", app="basic",
+                        doc="Road texture model, or a height file.")
+    mpd: float = setting(0.8e-3, "m", low=0.0, low_open=True, high=0.05, soft=(0.1 * _MM, 3 * _MM), step=0.05 * _MM,
+                         label="MPD", cli="mpd-mm", app="basic",
+                         doc="Target mean profile depth (ISO 13473-1) of random and aggregate roads.")
+    seed: int = setting(1, kind=int, low=0, high=MAX_SEED, soft=(0, 100), cli="seed", app="basic",
+                        doc="Random seed (the road is reproducible from it).")
+    wavelength: float = setting(10e-3, "m", low=0.0, low_open=True, high=10.0, soft=(2 * _MM, 100 * _MM),
+                                step=0.5 * _MM, cli="wavelength-mm", app="basic",
                                 doc="Wavelength of the sinusoidal road.")
-    amplitude: float = setting(0.5e-3, "m", low=0.0, high=0.1, doc="Amplitude of the sinusoidal road.")
-    direction: float = setting(0.0, "deg", low=-90.0, high=90.0, doc="Wave-vector angle from the rolling direction.")
-    stone_size: float = setting(10e-3, "m", low=0.0, low_open=True, high=0.2, doc="Largest aggregate stone size.")
-    coverage: float = setting(0.7, low=0.0, high=0.99, low_open=True, doc="Aggregate covered share.")
-    hurst: float = setting(0.8, low=0.0, high=1.0, low_open=True, doc="Random road Hurst exponent.")
-    rolloff: float = setting(20e-3, "m", low=0.0, low_open=True, high=10.0, doc="Random road roll-off wavelength.")
+    amplitude: float = setting(0.5e-3, "m", low=0.0, high=0.1, soft=(0.0, 3 * _MM), step=0.05 * _MM,
+                               cli="amplitude-mm", app="basic", doc="Amplitude of the sinusoidal road.")
+    direction: float = setting(0.0, "deg", low=-90.0, high=90.0, step=5.0, cli="direction-deg", app="advanced",
+                               doc="Angle of the wave vector from the rolling direction (0: crests across the road).")
+    stone_size: float = setting(10e-3, "m", low=0.0, low_open=True, high=0.2, soft=(1 * _MM, 50 * _MM),
+                                step=0.5 * _MM, cli="stone-mm", app="advanced", doc="Largest aggregate stone size.")
+    coverage: float = setting(0.7, low=0.0, high=0.99, low_open=True, step=0.01, cli="coverage", app="advanced",
+                              doc="Aggregate covered share.")
+    hurst: float = setting(0.8, low=0.0, high=1.0, low_open=True, step=0.05, cli="hurst", app="advanced",
+                           doc="Random road Hurst exponent H.")
+    rolloff: float = setting(20e-3, "m", low=0.0, low_open=True, high=10.0, soft=(5 * _MM, 100 * _MM),
+                             label="Roll-off wavelength", cli="rolloff-mm", app="advanced",
+                             doc="Random road roll-off wavelength.")
     file: EmbeddedFile = setting(None, kind="file", optional=True, doc="Road height file (.csv, .npy, .crg).")
-    file_spacing: float = setting(None, "m", low=0.0, low_open=True, optional=True,
-                                  doc="Sample spacing along a file without coordinates.")
-    file_lateral_spacing: float = setting(None, "m", low=0.0, low_open=True, optional=True,
+    file_spacing: float = setting(None, "m", low=0.0, low_open=True, optional=True, soft=(0.1 * _MM, 10 * _MM),
+                                  label="File spacing", cli="file-dx-mm", app="advanced", shown=1 * _MM,
+                                  doc="Sample spacing along a road file without coordinates.")
+    file_lateral_spacing: float = setting(None, "m", low=0.0, low_open=True, optional=True, cli="file-dy-mm",
                                           doc="Lateral sample spacing of such a file (default the spacing along).")
-    file_unit: float = setting(1e-3, "m", low=0.0, low_open=True, high=1.0,
-                               doc="Metres per height value of CSV/.npy files.")
-    stiffness: float = setting(None, "Pa/m", low=0.0, high=1e15, optional=True,
+    file_unit: float = setting(1e-3, "m", low=0.0, low_open=True, high=1.0, cli="file-unit-mm",
+                               doc="Length per height value of CSV/.npy files.")
+    stiffness: float = setting(None, "Pa/m", low=0.0, high=1e15, optional=True, soft=(0.01e9, 5e9),
+                               label="Bedding stiffness", cli="stiffness", cli_part="bedding", app="advanced",
+                               shown=bedding_stiffness(paper.MODULUS, paper.TREAD_DEPTH),
                                doc="Winkler bedding stiffness k (None: E/h of the compound).")
-    reference_percentile: float = setting(DEFAULT_PERCENTILE, "%", low=0.0, high=100.0,
-                                          doc="Percentile of the heights under the patch taken as h_ref.")
-    contact: str = setting("winkler", kind=str, choices=CONTACT_MODELS,
-                           doc="How the heights become R: a Winkler bedding, or an elastic half-space (Tamaas).")
-    poisson: float = setting(DEFAULT_POISSON, low=0.0, high=0.5, low_open=True, high_open=True,
+    reference_percentile: float = setting(DEFAULT_PERCENTILE, "%", low=0.0, high=100.0, step=1.0,
+                                          cli="reference-percentile", cli_part="bedding", app="advanced",
+                                          doc="Percentile of the heights under the patch taken as the reference "
+                                              "level h_ref.")
+    contact: str = setting("winkler", kind=str, choices=CONTACT_MODELS, label="Contact model", cli="contact",
+                           cli_part="contact", app="basic",
+                           doc="How the heights become R: a Winkler bedding (R = k·max(h - h_ref, 0)), or an "
+                               "elastic half-space solved with Tamaas (tens of seconds a revolution).")
+    poisson: float = setting(DEFAULT_POISSON, low=0.0, high=0.5, low_open=True, high_open=True, step=0.01,
+                             label="Poisson's ratio", cli="poisson", cli_part="contact", app="advanced",
                              doc="Half-space: Poisson's ratio of the tread rubber (E* = E/(1 - nu^2)).")
     contact_element_size: float = setting(None, "m", low=0.0, low_open=True, high=0.05, optional=True,
+                                          soft=(0.1 * _MM, 2 * _MM), step=0.05 * _MM, label="Contact cell",
+                                          cli="contact-element-mm", cli_part="contact", app="advanced",
+                                          shown=0.5 * _MM,
                                           doc="Half-space: largest cell of the contact grid, at most the element "
                                               "size (None: the element size).")
 
@@ -377,15 +391,19 @@ class OperatingDesign(Section):
 
     _name = "operating"
 
-    load: float = setting(4000.0, "N", low=MIN_LOAD, high=MAX_LOAD, doc="Wheel load F_t.")
-    speed: float = setting(80 * KMH, "m/s", low=MIN_SPEED, high=MAX_SPEED, doc="Rolling speed V.")
-    revolutions: float = setting(1.0, low=0.0, low_open=True, high=MAX_REVOLUTIONS, optional=True,
-                                 doc="Run length in wheel revolutions.")
-    distance: float = setting(None, "m", low=0.0, low_open=True, high=MAX_DISTANCE, optional=True,
+    load: float = setting(4000.0, "N", low=MIN_LOAD, high=MAX_LOAD, soft=(500.0, 12000.0), step=50.0,
+                          cli="load-n", cli_us="load-lbf", app="basic", doc="Wheel load F_t.")
+    speed: float = setting(80 * KMH, "m/s", low=MIN_SPEED, high=MAX_SPEED, soft=(10 * KMH, 200 * KMH), step=KMH,
+                           cli="speed-kmh", cli_us="speed-mph", app="basic", doc="Rolling speed V.")
+    revolutions: float = setting(1.0, low=0.0, low_open=True, high=MAX_REVOLUTIONS, optional=True, soft=(0.1, 3.0),
+                                 step=0.05, app="basic",
+                                 doc="Run length in wheel revolutions (a design given as a distance or a duration "
+                                     "shows its revolutions).")
+    distance: float = setting(None, "m", low=0.0, low_open=True, high=MAX_DISTANCE, optional=True, quantity="length",
                               doc="Run length as a distance.")
     duration: float = setting(None, "s", low=0.0, low_open=True, high=MAX_DURATION, optional=True,
                               doc="Run length as a duration.")
-    start_row: int = setting(0, kind=int, low=0, doc="Tread row at the leading edge at t = 0.")
+    start_row: int = setting(0, kind=int, low=0, cli="start-row", doc="Tread row at the leading edge at t = 0.")
 
     def _check(self):
         given = [n for n in ("revolutions", "distance", "duration") if getattr(self, n) is not None]
@@ -405,13 +423,20 @@ class AnalysisDesign(Section):
 
     _name = "analysis"
 
-    edge_band_fraction: float = setting(0.1, low=0.0, high=0.5, low_open=True,
-                                        doc="Depth of the leading/trailing zones, share of the centre length.")
-    lateral_bands: int = setting(6, kind=int, low=1, high=200, doc="Number of lateral band zones.")
-    ribs: bool = setting(True, kind=bool, doc="One zone per rib between circumferential grooves.")
+    edge_band_fraction: float = setting(0.1, low=0.0, high=0.5, low_open=True, step=0.01, app="advanced",
+                                        form="operating",
+                                        doc="Depth of the leading/trailing zones as a share of the centre contact "
+                                            "length.")
+    lateral_bands: int = setting(6, kind=int, low=1, high=200, soft=(1, 40), app="advanced", form="operating",
+                                 doc="Number of lateral band zones.")
+    ribs: bool = setting(True, kind=bool, label="Rib zones", app="advanced", form="operating",
+                         doc="One zone per rib between circumferential grooves.")
     probes: tuple = setting((), kind="probes", doc="Patch elements (row, column) whose force is followed.")
     upper_frequency: float = setting(paper.UPPER_FREQUENCY, "Hz", low=0.0, low_open=True, high=MAX_FREQUENCY,
-                                     doc="Upper frequency of interest (Nyquist and quasi-static checks).")
+                                     soft=(500.0, 10000.0), step=100.0, label="Upper frequency", cli="fmax",
+                                     app="advanced", form="operating",
+                                     doc="Upper frequency of interest: the run warns when Nyquist or the quasi-static "
+                                         "limit lies below it.")
 
 
 @dataclass(frozen=True)
@@ -421,9 +446,13 @@ class MechanicsDesign(Section):
     _name = "mechanics"
 
     section: TreadSection = setting(TreadSection(rib_ratio=0.5), kind=TreadSection, doc="Geometry and compound.")
-    element_size: float = setting(0.254e-3, "m", low=0.0, low_open=True, doc="Element size of the static analyses.")
-    steps: int = setting(paper.STEPS, kind=int, low=8, high=4096, doc="Time steps N of the dynamic analysis.")
-    upper_frequency: float = setting(paper.UPPER_FREQUENCY, "Hz", low=0.0, low_open=True,
+    element_size: float = setting(0.254e-3, "m", low=0.0, low_open=True, soft=(0.1 * _MM, 1.5 * _MM),
+                                  step=0.01 * _MM, label="Static element size", app="advanced",
+                                  doc="Element size of the static analyses.")
+    steps: int = setting(paper.STEPS, kind=int, low=8, high=4096, soft=(8, 1024), app="advanced",
+                         doc="Time steps N of the dynamic analysis.")
+    upper_frequency: float = setting(paper.UPPER_FREQUENCY, "Hz", low=0.0, low_open=True, soft=(500.0, 5000.0),
+                                     label="Upper frequency", app="advanced",
                                      doc="Upper frequency of interest f (Eq. 2-3).")
 
 
@@ -433,14 +462,19 @@ class CalculatorDesign(Section):
 
     _name = "calculator"
 
-    modulus: float = setting(paper.MODULUS, "Pa", low=0.0, low_open=True, doc="Young's modulus E (Eq. 1).")
-    density: float = setting(paper.DENSITY, "kg/m^3", low=0.0, low_open=True, doc="Mass density (Eq. 1).")
-    upper_frequency: float = setting(paper.UPPER_FREQUENCY, "Hz", low=0.0, low_open=True,
+    modulus: float = setting(paper.MODULUS, "Pa", low=0.0, low_open=True, soft=(0.5e6, 20e6), step=0.1e6,
+                             app="basic", form="dynamics", doc="Young's modulus E of the compound (Eq. 1).")
+    density: float = setting(paper.DENSITY, "kg/m^3", low=0.0, low_open=True, soft=(800.0, 2000.0), app="basic",
+                             form="dynamics", doc="Mass density (weight density / g, Eq. 1).")
+    upper_frequency: float = setting(paper.UPPER_FREQUENCY, "Hz", low=0.0, low_open=True, soft=(100.0, 10000.0),
+                                     label="Upper frequency", app="basic", form="dynamics",
                                      doc="Upper frequency of interest f (Eq. 2).")
-    steps: int = setting(paper.STEPS, kind=int, low=2, high=65536, doc="Number of time steps N.")
-    tread_height: float = setting(paper.TREAD_DEPTH, "m", low=0.0, low_open=True,
+    steps: int = setting(paper.STEPS, kind=int, low=2, high=65536, soft=(16, 4096), app="basic", form="dynamics",
+                         doc="Number of time steps N.")
+    tread_height: float = setting(paper.TREAD_DEPTH, "m", low=0.0, low_open=True, soft=(2 * _MM, 20 * _MM),
+                                  step=0.1 * _MM, app="basic", form="dynamics",
                                   doc="Tread height h of the quarter-wave rod.")
-    modes: int = setting(3, kind=int, low=1, high=20, doc="Rod modes to list.")
+    modes: int = setting(3, kind=int, low=1, high=20, app="basic", form="dynamics", doc="Rod modes to list.")
 
 
 _BELT = Belt()  # the belt's default parameters (core.response.belt): one place for them
@@ -456,41 +490,64 @@ class BeltDesign(Section):
 
     _name = "belt"
 
-    model: str = setting("plate", kind=str, choices=BELT_MODELS,
-                         doc="plate (lateral modes sin(m·π·y/b)) or ring (laterally uniform).")
+    model: str = setting("plate", kind=str, choices=BELT_MODELS, label="Belt model", app="basic",
+                         doc="plate: Kropp's orthotropic plate (lateral modes sin(m·π·y/b)); ring: laterally uniform.")
     # physical bounds: a 5 cm radius and a 1 cm width are far below any tire's (and keep n/R finite)
-    radius: float = setting(None, "m", low=0.05, high=5.0, optional=True,
+    radius: float = setting(None, "m", low=0.05, high=5.0, optional=True, soft=(150 * _MM, 600 * _MM), step=1 * _MM,
+                            label="Belt radius", cli="radius-mm", app="advanced", shown=0.3,
                             doc="Belt radius R (None: the tread band's circumference / 2π).")
-    width: float = setting(None, "m", low=0.01, high=2.0, optional=True,
+    width: float = setting(None, "m", low=0.01, high=2.0, optional=True, soft=(80 * _MM, 400 * _MM), step=1 * _MM,
+                           label="Belt width", cli="width-mm", app="advanced", shown=0.16,
                            doc="Belt width b, simply supported edges (None: the tread width).")
-    mass_per_area: float = setting(_BELT.mass_per_area, "kg/m^2", low=0.0, low_open=True, high=1e3,
-                                   doc="Mass per area m''.")
-    bending_x: float = setting(_BELT.bending_x, "N m", low=0.0, high=1e6, doc="Circumferential bending stiffness B_x.")
-    bending_y: float = setting(_BELT.bending_y, "N m", low=0.0, high=1e6, doc="Lateral bending stiffness B_y.")
-    bending_xy: float = setting(_BELT.bending_xy, "N m", low=0.0, high=1e6, doc="Twisting bending stiffness B_xy.")
-    tension_x: float = setting(_BELT.tension_x, "N/m", low=0.0, high=1e8, doc="Circumferential tension T_x.")
-    tension_y: float = setting(_BELT.tension_y, "N/m", low=0.0, high=1e8, doc="Lateral tension T_y.")
-    foundation: float = setting(_BELT.foundation, "N/m^3", low=0.0, high=1e12,
+    mass_per_area: float = setting(_BELT.mass_per_area, "kg/m^2", low=0.0, low_open=True, high=1e3, soft=(2.0, 40.0),
+                                   cli="mass-per-area", app="advanced", doc="Mass per area m''.")
+    bending_x: float = setting(_BELT.bending_x, "N m", low=0.0, high=1e6, soft=(0.0, 50.0),
+                               label="Bending stiffness B_x", cli="bending-x", app="advanced",
+                               doc="Circumferential bending stiffness B_x.")
+    bending_y: float = setting(_BELT.bending_y, "N m", low=0.0, high=1e6, soft=(0.0, 50.0),
+                               label="Bending stiffness B_y", cli="bending-y", app="advanced",
+                               doc="Lateral bending stiffness B_y.")
+    bending_xy: float = setting(_BELT.bending_xy, "N m", low=0.0, high=1e6, soft=(0.0, 50.0),
+                                label="Bending stiffness B_xy", cli="bending-xy", app="advanced",
+                                doc="Twisting bending stiffness B_xy.")
+    tension_x: float = setting(_BELT.tension_x, "N/m", low=0.0, high=1e8, soft=(0.0, 1e5), label="Tension T_x",
+                               cli="tension-x", app="advanced",
+                               doc="Circumferential tension T_x from the inflation pressure.")
+    tension_y: float = setting(_BELT.tension_y, "N/m", low=0.0, high=1e8, soft=(0.0, 1e5), label="Tension T_y",
+                               cli="tension-y", app="advanced", doc="Lateral tension T_y from the inflation pressure.")
+    foundation: float = setting(_BELT.foundation, "N/m^3", low=0.0, high=1e12, soft=(0.0, 1e7), label="Foundation s",
+                                cli="foundation", app="advanced",
                                 doc="Foundation stiffness per area s (sidewalls and air).")
-    loss_factor: float = setting(_BELT.loss_factor, low=0.0, low_open=True, high=2.0,
-                                 doc="Loss factor η (at the reference frequency).")
-    loss_exponent: float = setting(_BELT.loss_exponent, low=-1.0, high=1.0,
-                                   doc="η(f) = η·(f / f_ref)^exponent; 0: constant.")
+    loss_factor: float = setting(_BELT.loss_factor, low=0.0, low_open=True, high=2.0, soft=(0.01, 0.5), step=0.01,
+                                 label="Loss factor η", cli="loss-factor", app="basic",
+                                 doc="Loss factor η of the belt (at the reference frequency).")
+    loss_exponent: float = setting(_BELT.loss_exponent, low=-1.0, high=1.0, step=0.05, cli="loss-exponent",
+                                   app="advanced", doc="η(f) = η·(f / f_ref)^exponent; 0: a constant η.")
     loss_reference_frequency: float = setting(_BELT.loss_reference_frequency, "Hz", low=0.0, low_open=True, high=1e5,
+                                              soft=(10.0, 2000.0), label="Loss reference frequency",
+                                              cli="loss-reference-hz", app="advanced",
                                               doc="Reference frequency f_ref of the loss law.")
-    upper_frequency: float = setting(2000.0, "Hz", low=20.0, high=20e3,
+    upper_frequency: float = setting(2000.0, "Hz", low=20.0, high=20e3, soft=(200.0, 5000.0),
+                                     label="Response upper frequency", cli="fmax", app="advanced",
                                      doc="Upper frequency of the response's outputs (the top 1/3-octave band's centre).")
-    mode_cutoff: float = setting(4000.0, "Hz", low=0.0, low_open=True, high=1e5,
-                                 doc="Modes with a natural frequency up to this are summed (at least the upper frequency).")
+    mode_cutoff: float = setting(4000.0, "Hz", low=0.0, low_open=True, high=1e5, soft=(500.0, 10000.0),
+                                 label="Mode cutoff", cli="mode-cutoff", app="advanced",
+                                 doc="Modes with a natural frequency up to this are summed (at least the upper "
+                                     "frequency).")
     max_circumferential_order: int = setting(2000, kind=int, low=1, high=2000, doc="Largest circumferential order n.")
     max_lateral_order: int = setting(400, kind=int, low=1, high=400, doc="Largest lateral order m of the plate.")
-    point_lateral: float = setting(0.0, "m", low=-1.0, high=1.0,
+    point_lateral: float = setting(0.0, "m", low=-1.0, high=1.0, soft=(-80 * _MM, 80 * _MM), step=1 * _MM,
+                                   label="Output points, lateral", cli="point-lateral-mm", app="advanced",
                                    doc="Lateral position of the output points from the centre line.")
-    radiation_length: float = setting(0.3, "m", low=0.0, low_open=True, high=10.0,
-                                      doc="Arc of the belt, centred on the patch, whose velocity radiates (proxy).")
-    radiation_efficiency: float = setting(1.0, low=0.0, low_open=True, high=10.0, doc="Radiation efficiency σ.")
-    horn_gain_db: float = setting(0.0, "dB", low=0.0, high=40.0, doc="Horn-effect gain of the radiated power.")
-    rotation: bool = setting(False, kind=bool,
+    radiation_length: float = setting(0.3, "m", low=0.0, low_open=True, high=10.0, soft=(50 * _MM, 1000 * _MM),
+                                      label="Radiating arc", cli="radiation-length-mm", app="advanced",
+                                      doc="Arc of the belt, centred on the patch, whose velocity radiates (the proxy).")
+    radiation_efficiency: float = setting(1.0, low=0.0, low_open=True, high=10.0, step=0.05,
+                                          label="Radiation efficiency σ", cli="radiation-efficiency", app="advanced",
+                                          doc="Radiation efficiency σ of the proxy.")
+    horn_gain_db: float = setting(0.0, "dB", low=0.0, high=40.0, step=0.5, label="Horn gain", cli="horn-gain-db",
+                                  app="advanced", doc="Horn-effect gain of the radiated power.")
+    rotation: bool = setting(False, kind=bool, label="Rotating belt", cli="rotation", app="basic",
                              doc="The belt's material moves through the patch: its waves are Doppler-shifted by ±n·V/R "
                                  "(kinematics only; False: the belt stands still).")
 
@@ -501,8 +558,6 @@ class BeltDesign(Section):
 
     def parameters(self, circumference, tread_width):
         """The :class:`~core.response.belt.Belt` of this design on a tread band of ``circumference`` and ``tread_width`` [m]."""
-        import math
-
         return Belt(model=self.model, radius=self.radius if self.radius is not None else circumference / (2 * math.pi),
                     width=self.width if self.width is not None else tread_width, mass_per_area=self.mass_per_area,
                     bending_x=self.bending_x, bending_y=self.bending_y, bending_xy=self.bending_xy,
@@ -511,7 +566,9 @@ class BeltDesign(Section):
                     loss_reference_frequency=self.loss_reference_frequency)
 
 
-_SECTIONS = {
+
+#: The sections of a design, in the order of the pipeline (and of the app's forms).
+SECTIONS = {
     "tread": TreadDesign,
     "footprint": FootprintDesign,
     "road": RoadDesign,
@@ -522,195 +579,3 @@ _SECTIONS = {
     "calculator": CalculatorDesign,
     "belt": BeltDesign,
 }
-
-
-# --------------------------------------------------------------------------- the design
-@dataclass(frozen=True)
-class Design:
-    """Everything that determines a result, in SI; immutable and serialisable.
-
-    Attributes
-    ----------
-    tread, footprint, road, operating, compound, analysis, mechanics, calculator, belt
-        The sections (see each class). ``compound`` is a
-        :class:`core.rolling.run.TreadCompound`; ``mechanics.section`` a
-        :class:`core.mechanics.section.TreadSection`.
-    units : str
-        "SI" or "US": how the app and reports show the values. Presentation only:
-        it is not part of :attr:`key`.
-    """
-
-    tread: TreadDesign = field(default_factory=TreadDesign)
-    footprint: FootprintDesign = field(default_factory=FootprintDesign)
-    road: RoadDesign = field(default_factory=RoadDesign)
-    operating: OperatingDesign = field(default_factory=OperatingDesign)
-    compound: TreadCompound = field(default_factory=TreadCompound)
-    analysis: AnalysisDesign = field(default_factory=AnalysisDesign)
-    mechanics: MechanicsDesign = field(default_factory=MechanicsDesign)
-    calculator: CalculatorDesign = field(default_factory=CalculatorDesign)
-    belt: BeltDesign = field(default_factory=BeltDesign)
-    units: str = "SI"
-
-    def __post_init__(self):
-        for name, cls in _SECTIONS.items():
-            if not isinstance(getattr(self, name), cls):
-                raise TreadexError(f"{name}: expected a {cls.__name__}, got {describe(getattr(self, name))}")
-        if self.units not in UNIT_SYSTEMS:
-            raise TreadexError(f"units: expected 'SI' or 'US', got {describe(self.units)}")
-
-    # ---------------------------------------------------------------- JSON
-    def to_dict(self, embed=True):
-        """The design as plain JSON values (files as base64 records, or name and SHA-256 only)."""
-        body = {"format": FORMAT, "version": VERSION, "units": self.units}
-        for name in _SECTIONS:
-            body[name] = encode(getattr(self, name), embed)
-        if self.belt == BeltDesign():  # the belt came after version 2's first files: a default one is left out,
-            del body["belt"]           # so those files and their design keys stay as they were
-        return body
-
-    def to_json(self, indent=1):
-        """The ``.treadex.json`` text of this design (version 2)."""
-        return json.dumps(self.to_dict(), indent=indent, allow_nan=False)
-
-    @classmethod
-    def from_json(cls, text, source="project"):
-        """Parse and check a project file's text (version 1 or 2).
-
-        Raises
-        ------
-        TreadexError
-            With one line naming the bad part: invalid JSON, another format or
-            version, too deep a nesting, an unknown section or setting, a value of
-            the wrong type or outside its range, or an embedded file that fails
-            its SHA-256 check.
-        """
-        if not isinstance(text, (str, bytes, bytearray)):
-            raise TreadexError(f"{source}: expected the text of a project file, got {describe(text)}")
-        if len(text) > MAX_PROJECT_BYTES:
-            raise TreadexError(f"{source}: larger than {MAX_PROJECT_BYTES // 2**20} MB")
-        data = parse_json(text, source, MAX_NESTING, kind="JSON project file")
-        return cls.from_dict(data, source)
-
-    @classmethod
-    def from_dict(cls, data, source="project"):
-        """A design from the JSON values of a project file (see :meth:`from_json`)."""
-        if not isinstance(data, dict) or data.get("format") != FORMAT:
-            got = data.get("format") if isinstance(data, dict) else describe(data)
-            raise TreadexError(f"{source}: not a treadex project (format {got!r}, expected {FORMAT!r})")
-        version = data.get("version")
-        if not isinstance(version, int) or isinstance(version, bool) or not 1 <= version <= VERSION:
-            raise TreadexError(f"{source}: unsupported project version {describe(version)} "
-                               f"(this treadex reads 1..{VERSION})")
-        if version == 1:
-            from ._project_v1 import v1_to_v2
-
-            data = v1_to_v2(data, source)
-        unknown = sorted(set(data) - {"format", "version", "units", *_SECTIONS})
-        if unknown:
-            raise TreadexError(f"{source}: unknown section {unknown[0]!r}; valid: {', '.join(_SECTIONS)}")
-        values = {"units": data.get("units", "SI")}
-        try:
-            for name, section in _SECTIONS.items():
-                if name in data:
-                    values[name] = _section_from_json(section, data[name], name)
-            return cls(**values)
-        except TreadexError as exc:  # "file: section.field: what is wrong"
-            raise TreadexError(f"{source}: {exc}") from None
-
-    def save(self, path):
-        """Write the project file; returns the path."""
-        path = Path(path)
-        path.write_text(self.to_json(), encoding="utf-8")
-        return path
-
-    @classmethod
-    def load(cls, path):
-        """Read a project file (see :meth:`from_json`)."""
-        path = Path(path)
-        if not path.is_file():
-            raise TreadexError(f"project: file not found: {path}")
-        if path.stat().st_size > MAX_PROJECT_BYTES:
-            raise TreadexError(f"project: {path} is larger than {MAX_PROJECT_BYTES // 2**20} MB")
-        return cls.from_json(path.read_bytes(), source=str(path))
-
-    # ---------------------------------------------------------------- identity
-    @cached_property
-    def key(self):
-        """SHA-256 of the canonical JSON (units aside) and of every input file's bytes."""
-        body = self.to_dict(embed=False)
-        body.pop("units")
-        if self.tread.pattern is not None:
-            body["tread"]["library_image_sha256"] = library_image_digest(self.tread.pattern)
-        return canonical_digest(body)
-
-    # ---------------------------------------------------------------- edits
-    def replace(self, changes, value=dataclasses.MISSING):
-        """A copy with fields changed by dotted path: ``replace("road.seed", 3)`` or ``replace({...})``.
-
-        A path names a section (``"road"``, given a whole section object) or one
-        of its fields (``"road.seed"``, ``"mechanics.section.rib_ratio"``). The
-        new values are checked as on construction.
-
-        Examples
-        --------
-        >>> Design().replace({"operating.load": 4500, "road.kind": "smooth"}).operating.load
-        4500.0
-        >>> Design().replace("road.colour", 1)
-        Traceback (most recent call last):
-        ...
-        core.errors.TreadexError: road.colour: unknown setting; valid: kind, mpd, seed, wavelength, amplitude, direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit, stiffness, reference_percentile, contact, poisson, contact_element_size
-        """
-        if value is not dataclasses.MISSING:
-            changes = {changes: value}
-        if not isinstance(changes, dict):
-            raise TreadexError(f"replace: expected a path and a value, or a dict of them, got {describe(changes)}")
-        tree = {}
-        for path, new in changes.items():
-            parts = str(path).split(".")
-            node = tree
-            for part in parts[:-1]:
-                node = node.setdefault(part, {})
-                if isinstance(node, _NewValue):
-                    raise TreadexError(f"{path}: changed together with its whole section")
-            if parts[-1] in node:
-                raise TreadexError(f"{path}: changed twice (as a field and as a section)")
-            node[parts[-1]] = _NewValue(new)
-        return _apply(self, tree, "")
-
-
-@dataclass(frozen=True)
-class _NewValue:
-    value: object
-
-
-def _apply(obj, tree, prefix):
-    """``obj`` with the changes of ``tree`` (name → _NewValue or a subtree), each object rebuilt once."""
-    names = [f.name for f in dataclasses.fields(obj)]
-    updates = {}
-    for key, change in tree.items():
-        path = prefix + key
-        if key not in names:
-            what = "section" if isinstance(obj, Design) else "setting"
-            raise TreadexError(f"{path}: unknown {what}; valid: {', '.join(names)}")
-        if isinstance(change, _NewValue):
-            updates[key] = change.value
-        else:
-            current = getattr(obj, key)
-            if not dataclasses.is_dataclass(current):
-                raise TreadexError(f"{path}: {key} has no fields")
-            updates[key] = _apply(current, change, path + ".")
-    try:
-        return dataclasses.replace(obj, **updates)
-    except TreadexError as exc:
-        message = str(exc)
-        if prefix and not isinstance(obj, Section) and not message.startswith(prefix):
-            message = prefix + message  # a plain dataclass (compound, FE section) names only its field
-        raise TreadexError(message) from None
-    except (TypeError, ValueError) as exc:
-        raise TreadexError(f"{prefix.rstrip('.') or 'design'}: {str(exc).splitlines()[0]}") from None
-
-
-def _section_from_json(cls, data, where):
-    if issubclass(cls, Section):
-        return cls.from_dict(data, where)
-    return dataclass_from_dict(cls, data, where)

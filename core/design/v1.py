@@ -8,8 +8,8 @@ then checks as usual. An unknown section, setting or file is refused, so a file 
 never applied halfway.
 """
 
-from .errors import TreadexError, describe
-from .units import MILLIMETRE
+from ..errors import TreadexError, describe
+from ..units import MILLIMETRE
 
 #: Version 1 section → setting → version 2 "section.field" (None: read by the rules below).
 _FIELDS = {

@@ -24,6 +24,7 @@ import numpy as np
 
 from .._checks import positive_scalar
 from .. import paper
+from .._settings import Section, setting
 from ..budget import FE_BYTES_PER_VERTEX, check_memory
 from ..errors import TreadexError, TreadexWarning, describe
 from .dynamics import ELEMENTS_PER_WAVELENGTH, wave_speed_from_density, wavelength
@@ -50,7 +51,7 @@ def plausible(name, value, unit):
 
 
 @dataclass(frozen=True)
-class TreadSection:
+class TreadSection(Section):
     """Geometry and compound of a plane-strain tread section (all SI).
 
     The default is a plausible passenger-car tread: the paper's 0.3 in (7.62 mm)
@@ -90,33 +91,29 @@ class TreadSection:
     core.errors.TreadexError: rib_ratio: must lie in [0, 1), got 1.0
     """
 
-    tread_height: float = paper.TREAD_DEPTH
-    block_width: float = paper.BLOCK_WIDTH
-    groove_spacing: float = paper.GROOVE_SPACING
-    rib_ratio: float = 0.0
-    undertread_depth: float = paper.UNDERTREAD_DEPTH
-    modulus: float = paper.MODULUS
-    poisson_ratio: float = 0.49
-    density: float = paper.DENSITY
+    _name = ""  # a nested section: its errors name the field, the design adds "mechanics.section."
 
-    def __post_init__(self):
-        for name, unit in (
-            ("tread_height", "m"),
-            ("block_width", "m"),
-            ("groove_spacing", "m"),
-            ("modulus", "Pa"),
-            ("density", "kg/m^3"),
-        ):
-            object.__setattr__(self, name, plausible(name, getattr(self, name), unit))
-        object.__setattr__(self, "rib_ratio", _half_open("rib_ratio", self.rib_ratio, 0.0, 1.0))
-        depth = _number("undertread_depth", self.undertread_depth)
-        if depth < 0:
-            raise TreadexError(f"undertread_depth: must be >= 0, got {depth!r} m")
-        object.__setattr__(self, "undertread_depth", depth)
-        nu = _number("poisson_ratio", self.poisson_ratio)
-        if not 0.0 < nu < 0.5:
-            raise TreadexError(f"poisson_ratio: must lie in (0, 0.5), got {nu!r}")
-        object.__setattr__(self, "poisson_ratio", nu)
+    tread_height: float = setting(paper.TREAD_DEPTH, "m", low=PLAUSIBLE["tread_height"][0],
+                                  high=PLAUSIBLE["tread_height"][1], soft=(2e-3, 20e-3), step=0.1e-3,
+                                  app="basic", form="mechanics", doc="Tread (non-skid) height H.")
+    block_width: float = setting(paper.BLOCK_WIDTH, "m", low=PLAUSIBLE["block_width"][0],
+                                 high=PLAUSIBLE["block_width"][1], soft=(4e-3, 40e-3), step=0.1e-3,
+                                 app="basic", form="mechanics", doc="Width w of one contacting block.")
+    groove_spacing: float = setting(paper.GROOVE_SPACING, "m", low=PLAUSIBLE["groove_spacing"][0],
+                                    high=PLAUSIBLE["groove_spacing"][1], soft=(1e-3, 20e-3), step=0.1e-3,
+                                    app="basic", form="mechanics", doc="Gap s between neighbouring blocks.")
+    rib_ratio: float = setting(0.0, low=0.0, high=1.0, high_open=True, step=0.05, app="basic", form="mechanics",
+                               doc="Connecting-rib height over tread height r, in [0, 1).")
+    undertread_depth: float = setting(paper.UNDERTREAD_DEPTH, "m", low=0.0, high=PLAUSIBLE["depth"][1],
+                                      soft=(0.0, 6e-3), step=0.1e-3, app="basic", form="mechanics",
+                                      doc="Rubber depth d between groove bottom and carcass line.")
+    modulus: float = setting(paper.MODULUS, "Pa", low=PLAUSIBLE["modulus"][0], high=PLAUSIBLE["modulus"][1],
+                             soft=(0.5e6, 20e6), step=0.1e6, app="basic", form="mechanics",
+                             doc="Young's modulus E of the compound.")
+    poisson_ratio: float = setting(0.49, low=0.0, high=0.5, low_open=True, high_open=True, step=0.005,
+                                   app="basic", form="mechanics", doc="Poisson ratio ν in (0, 0.5).")
+    density: float = setting(paper.DENSITY, "kg/m^3", low=PLAUSIBLE["density"][0], high=PLAUSIBLE["density"][1],
+                             soft=(800.0, 2000.0), app="basic", form="mechanics", doc="Mass density ρ.")
 
     @property
     def contact_height(self):
@@ -176,13 +173,6 @@ def _number(name, value):
         raise TreadexError(f"{name}: expected a number, got {describe(value)}") from None
     if not math.isfinite(number):
         raise TreadexError(f"{name}: must be finite, got {number!r}")
-    return number
-
-
-def _half_open(name, value, low, high):
-    number = _number(name, value)
-    if not low <= number < high:
-        raise TreadexError(f"{name}: must lie in [{low:g}, {high:g}), got {number!r}")
     return number
 
 

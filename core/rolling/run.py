@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import _checks, paper
+from .._settings import Section, setting
 from .._warnings import captured
 from ..errors import TextureOverloadError, TreadexError, TreadexWarning
 from .kinematics import RollingKinematics, check_nyquist, rolling_kinematics
@@ -22,23 +23,27 @@ from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_hei
 from .engine import RollingInput, roll
 from ..spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
 from ..mechanics.dynamics import rod_natural_frequencies, wave_speed_from_density
+from ..mechanics.section import PLAUSIBLE
 from ..contact.zones import edge_bands, lateral_bands, rib_columns
 
 
 
 @dataclass(frozen=True)
-class TreadCompound:
+class TreadCompound(Section):
     """Tread compound and depth: the rod natural frequency and the default bedding (SI)."""
 
-    modulus: float = paper.MODULUS  #: E [Pa]
-    density: float = paper.DENSITY  #: ρ [kg/m³]
-    depth: float = paper.TREAD_DEPTH  #: tread depth h [m]
+    _name = "compound"
 
-    def __post_init__(self):
-        from ..mechanics.section import plausible
-
-        for name, unit in (("modulus", "Pa"), ("density", "kg/m^3"), ("depth", "m")):
-            plausible(name, getattr(self, name), unit)
+    modulus: float = setting(paper.MODULUS, "Pa", low=PLAUSIBLE["modulus"][0], high=PLAUSIBLE["modulus"][1],
+                             soft=(0.5e6, 20e6), step=0.1e6, label="Tread modulus", cli="tread-modulus-mpa",
+                             app="advanced", form="operating", doc="Young's modulus E of the tread compound.")
+    density: float = setting(paper.DENSITY, "kg/m^3", low=PLAUSIBLE["density"][0], high=PLAUSIBLE["density"][1],
+                             soft=(800.0, 2000.0), label="Tread density", cli="tread-density", app="advanced",
+                             form="operating", doc="Mass density ρ of the tread compound.")
+    depth: float = setting(paper.TREAD_DEPTH, "m", low=PLAUSIBLE["depth"][0], high=PLAUSIBLE["depth"][1],
+                           soft=(2e-3, 20e-3), step=0.1e-3, label="Tread depth", cli="tread-depth-mm",
+                           app="advanced", form="operating", widget="tread_depth",
+                           doc="Tread depth h (quarter-wave limit C/(4h), default bedding E/h).")
 
     @property
     def natural_frequency(self):

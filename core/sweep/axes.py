@@ -21,25 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..design import Design
+from ..design.edit import resolve_path as _resolve_field_path
 from ..errors import TreadexError, describe
-from ..units import KMH, MEGAPASCAL, MILLIMETRE, MPH, NEWTON_PER_CUBIC_MILLIMETRE, POUND_FORCE
 
-#: Unit suffixes of a path: suffix → (the field's SI unit, SI size of one typed unit, unit label).
-UNIT_SUFFIXES = {
-    "mm": ("m", MILLIMETRE, "mm"),
-    "um": ("m", 1e-6, "µm"),
-    "mm2": ("m^2", MILLIMETRE**2, "mm²"),
-    "kmh": ("m/s", KMH, "km/h"),
-    "mph": ("m/s", MPH, "mph"),
-    "n": ("N", 1.0, "N"),
-    "kn": ("N", 1e3, "kN"),
-    "lbf": ("N", POUND_FORCE, "lbf"),
-    "kpa": ("Pa", 1e3, "kPa"),
-    "mpa": ("Pa", MEGAPASCAL, "MPa"),
-    "n_mm3": ("Pa/m", NEWTON_PER_CUBIC_MILLIMETRE, "N/mm³"),
-}
-#: SI units of the fields of the plain (unannotated) dataclasses of a design.
-_PLAIN_UNITS = {"compound.modulus": "Pa", "compound.density": "kg/m^3", "compound.depth": "m"}
 #: Most values one axis may take (a typing slip like 1:100:100000 is refused, not run).
 MAX_AXIS_VALUES = 10_000
 
@@ -97,9 +81,7 @@ def field_spec(path, design=None):
         node = getattr(node, part)
     if dataclasses.is_dataclass(node) and not isinstance(node, type):
         raise TreadexError(f"{path}: is a whole section; sweep one of its fields ({', '.join(f.name for f in dataclasses.fields(node))})")
-    kind = spec.get("kind") if spec else type(node)
-    unit = spec.get("unit", "") if spec else _PLAIN_UNITS.get(path, "")
-    return kind, unit
+    return spec["kind"], spec["unit"]
 
 
 def resolve_path(name, design=None):
@@ -118,24 +100,7 @@ def resolve_path(name, design=None):
     """
     if not isinstance(name, str) or not name.strip():
         raise TreadexError(f"vary: expected a design field path such as road.seed, got {describe(name)}")
-    name = name.strip()
-    try:
-        _, unit = field_spec(name, design)
-        return name, 1.0, unit
-    except TreadexError as exc:
-        unknown = exc
-    for suffix in sorted((s for s in UNIT_SUFFIXES if name.endswith("_" + s)), key=len, reverse=True):
-        stem = name[: -len(suffix) - 1]
-        try:
-            _, unit = field_spec(stem, design)
-        except TreadexError:
-            continue
-        si_unit, scale, label = UNIT_SUFFIXES[suffix]
-        if unit != si_unit:
-            raise TreadexError(f"{name}: {stem} is {'in ' + unit if unit else 'a plain number'}, "
-                               f"not a quantity in {si_unit} like _{suffix}")
-        return stem, scale, label
-    raise unknown
+    return _resolve_field_path(name)
 
 
 def parse_values(text, integer=False, where="vary"):

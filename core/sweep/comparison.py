@@ -90,20 +90,15 @@ def compare(design_a, design_b, zone="leading", metrics=None):
 
 
 def changed_fields(design_a, design_b):
-    """``[(path, value in A, value in B)]`` of the design fields that differ (SI; files by name)."""
-    a, b = design_a.to_dict(embed=False), design_b.to_dict(embed=False)
+    """``[(path, value in A, value in B)]`` of the design fields that differ (SI JSON values; files by name)."""
+    from .._settings import encode
+    from ..design import design_fields
+
     out = []
-
-    def walk(x, y, prefix):
-        if isinstance(x, dict) and isinstance(y, dict) and not {"sha256"} & (set(x) | set(y)):
-            for key in dict.fromkeys([*x, *y]):
-                walk(x.get(key), y.get(key), f"{prefix}{key}.")
-        elif x != y:
-            out.append((prefix.rstrip("."), _plain(x), _plain(y)))
-
-    for section in a:
-        if section not in ("format", "version", "units"):
-            walk(a[section], b.get(section), f"{section}.")
+    for a, b in zip(design_fields(design_a), design_fields(design_b)):
+        x, y = encode(a.value, False), encode(b.value, False)
+        if x != y:
+            out.append((a.path, _plain(x), _plain(y)))
     return out
 
 

@@ -79,7 +79,7 @@ def test_replace_applies_all_changes_at_once():
 
 
 @pytest.mark.parametrize("path, value, message", [
-    ("road.seed", -1, r"road.seed: must lie in \[0, 9.22337e\+18\], got -1$"),
+    ("road.seed", -1, r"road.seed: must lie in \[0, 9.0072e\+15\], got -1$"),
     ("road.seed", 2.5, r"road.seed: expected an integer, got 2.5"),
     ("operating.load", "heavy", r"operating.load: expected a number, got 'heavy'"),
     ("operating.load", [1, 2], r"operating.load: expected a number, got \[1, 2\]"),
@@ -93,7 +93,7 @@ def test_replace_applies_all_changes_at_once():
     ("analysis.probes", [[1]], r"analysis.probes\[0\]: expected \[row, column\]"),
     ("analysis.ribs", 1, r"analysis.ribs: expected true or false, got 1"),
     ("mechanics.section.rib_ratio", 1.0, r"mechanics.section.rib_ratio: must lie in \[0, 1\)"),
-    ("compound.modulus", -3.0, r"compound.modulus: must be > 0"),
+    ("compound.modulus", -3.0, r"compound.modulus: must lie in \[1000, 1e\+12\] Pa, got -3.0 Pa"),
     ("units", "metric", r"units: expected 'SI' or 'US'"),
 ])
 def test_bad_values_give_one_line_naming_path_and_value(path, value, message):

@@ -12,7 +12,7 @@ STROKE = Stroke("paint", 2e-3, ((10e-3, 40e-3), (20e-3, 40e-3)))
 def test_projects_written_before_load_and_keep_their_key():
     old = Design().to_dict()
     for name in ("method", "deskew", "crop", "strokes"):
-        assert name not in old["tread"]  # left out at their defaults: the files and keys stay as they were
+        assert name not in old.get("tread", {})  # left out at their defaults, like every field
     loaded = Design.from_dict(old)
     assert loaded == Design() and loaded.key == Design().key
     assert loaded.tread.method is None and loaded.tread.strokes == ()
@@ -60,6 +60,6 @@ def test_bad_values_name_the_field(changes, message):
 
 def test_a_bad_stroke_in_a_project_file_names_it():
     data = Design().to_dict()
-    data["tread"]["strokes"] = [{"mode": "paint", "width": 0, "points": [[0, 0]]}]
+    data["tread"] = {"strokes": [{"mode": "paint", "width": 0, "points": [[0, 0]]}]}
     with pytest.raises(TreadexError, match=r"p.json: tread.strokes\[0\].width: must be > 0"):
         Design.from_dict(data, "p.json")

@@ -31,7 +31,7 @@ def test_project_is_pure_json_of_the_design_in_si(designed):
     assert data["format"] == FORMAT and data["version"] == 2
     assert data["operating"]["speed"] == pytest.approx(100 / 3.6)
     assert data["road"]["kind"] == "aggregate" and data["road"]["seed"] == 5
-    assert data["tread"]["pattern"] == "summer-4rib" and data["tread"]["width"] is None  # the pattern's own
+    assert "pattern" not in data["tread"] and "width" not in data["tread"]  # defaults: the library's, its own size
     assert data["tread"]["annotations"][-1]["rib_height_ratio"] == 0.5
     assert Design.from_json(designed.project_json()) == designed.design
 
@@ -78,7 +78,7 @@ def test_a_version_1_project_of_the_earlier_app_loads():
         (b"{not json", "p.json: not a valid JSON project file"),
         (b'{"format": "other"}', "p.json: not a treadex project"),
         (b'{"format": "treadex-project", "version": 99}', "p.json: unsupported project version 99"),
-        (b'{"format": "treadex-project", "version": 2, "road": {"seed": -1}}', "p.json: road.seed: must lie in [0, 9.22337e+18], got -1"),
+        (b'{"format": "treadex-project", "version": 2, "road": {"seed": -1}}', "p.json: road.seed: must lie in [0, 9.0072e+15], got -1"),
         (b'{"format": "treadex-project", "version": 2, "road": {"warp": 9}}', "p.json: road: unknown setting 'warp'"),
         (b'{"format": "treadex-project", "version": 1, "annotations": [{"at_mm": [1, 2], "rib_height_ratio": 3}]}',
          "rib_height_ratio: must lie in [0, 1]"),

@@ -116,10 +116,11 @@ def test_design_saves_the_contact_model(tmp_path):
 
 def test_help_lists_the_options_with_the_designs_defaults():
     text = treadex("road", "--help").stdout
-    for option in ("--contact MODEL", "--poisson", "--contact-element-mm", "--pressure-kpa"):
+    for option in ("--contact winkler|halfspace", "--poisson", "--contact-element-mm", "--pressure-kpa"):
         assert option in text, option
+    text = " ".join(text.split())  # the help wraps where the terminal ends
     assert "default: the design's winkler" in text and "default: the design's 0.49" in text
-    assert "--contact MODEL" in treadex("roll", "--help").stdout
+    assert "--contact winkler|halfspace" in treadex("roll", "--help").stdout
 
 
 def _road_design(*argv):

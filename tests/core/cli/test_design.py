@@ -196,13 +196,13 @@ def _damaged():
 
 def _edit(section, **values):
     data = _good()
-    data[section] = dict(data[section], **values)
+    data[section] = dict(data.get(section, {}), **values)  # a section at its defaults is left out
     return data
 
 
 BAD_PROJECTS = {
     "deeply nested JSON": ("[" * 100_000 + "]" * 100_000, "nested more than 12 levels deep"),
-    "nested annotations": (dict(_good(), tread=dict(_good()["tread"], annotations=json.loads("[" * 20 + "]" * 20))),
+    "nested annotations": (dict(_good(), tread=dict(_good().get("tread", {}), annotations=json.loads("[" * 20 + "]" * 20))),
                            "nested more than 12 levels deep"),
     "an unknown section": (dict(_good(), colour={}), "unknown section 'colour'"),
     "an unknown setting": (_edit("road", colour=1), "road: unknown setting 'colour'"),
@@ -302,12 +302,14 @@ def test_help_states_the_designs_defaults(capsys, monkeypatch):
         main(["roll", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "(default: the design's 140 mm)" in text  # the patch length and width
-    assert "road surface: smooth, sine, random, aggregate, file (default: the design's random)" in text
-    assert "(default: the design's 2500 Hz)" in text and "(default: the design's 75)" in text
+    assert "--road-kind smooth|sine|random|aggregate|file" in text and "(default: the design's random)" in text
+    assert "(default: the design's 2500 Hz)" in text and "(default: the design's 75 %)" in text
+    assert "--set PATH=VALUE" in text
     with pytest.raises(SystemExit):
         main(["footprint", "--help"])
-    assert "longitudinal profile: uniform, parabolic, power, half-sine, trapezoid (default: the design's parabolic)" \
-        in " ".join(capsys.readouterr().out.split())
+    text = " ".join(capsys.readouterr().out.split())
+    assert "--profile uniform|parabolic|power|half-sine|trapezoid" in text
+    assert "Longitudinal family of G (default: the design's parabolic)" in text
 
 
 # ------------------------------------------------------------------ what a command line must say
@@ -328,7 +330,7 @@ def test_help_states_the_designs_defaults(capsys, monkeypatch):
         (["roll", "slick", "--probe=-1,3", "--load-n", "1", "--speed-kmh", "1"], "--probe: -1,3 must name"),
         (["roll", "slick", "--road-seed", "-2", "--load-n", "1", "--speed-kmh", "1"], "--road-seed: must lie in [0, "),
         (["roll", "slick", "--reference-percentile", "101", "--load-n", "1", "--speed-kmh", "1"],
-         "--reference-percentile: must lie in [0, 100], got 101"),
+         "--reference-percentile: must lie in [0, 100] %, got 101 %"),
         (["roll", "slick", "--stiffness", "-3", "--load-n", "1", "--speed-kmh", "1"],
          "--stiffness: must lie in [0, 1e+06] N/mm³, got -3 N/mm³"),
         (["roll", "slick", "--road-coverage", "1", "--load-n", "1", "--speed-kmh", "1"],
