@@ -25,9 +25,12 @@ from ..road.halfspace import DEFAULT_POISSON
 from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness
 from ..rolling.run import TreadCompound
 from ..tread.geometry import CROP_MODES
-from ..tread.image import CLEANUP_AREA
+from ..tread.grid import MAX_ELEMENT_SIZE, MIN_ELEMENT_SIZE
+from ..tread.image import (MAX_IMAGE_LENGTH, MAX_IMAGE_WIDTH, MAX_RESOLUTION, MIN_IMAGE_LENGTH, MIN_IMAGE_WIDTH,
+                           MIN_RESOLUTION)
+from ..tread.pipeline import MAX_CIRCUMFERENCE, MIN_CIRCUMFERENCE
 from ..tread.rib_factor import LAW_NAMES
-from ..tread.segmentation import METHODS as SEGMENTATION_METHODS
+from ..tread.segmentation import CLEANUP_AREA, METHODS as SEGMENTATION_METHODS
 from ..units import KMH
 
 #: Plausible ranges of the operating point (a physical bound, not a numerical one: beyond them an input is a
@@ -73,15 +76,17 @@ class TreadDesign(Section):
     image: EmbeddedFile = setting(None, kind="file", optional=True, doc="An uploaded tread image's bytes.")
     saved: EmbeddedFile = setting(None, kind="file", optional=True,
                                   doc="A saved TreadPattern (.npz from `treadex tread --out`): T and IT as they are.")
-    width: float = setting(None, "m", low=0.0, low_open=True, optional=True, soft=(50 * _MM, 400 * _MM),
+    width: float = setting(None, "m", low=MIN_IMAGE_WIDTH, high=MAX_IMAGE_WIDTH, optional=True, soft=(50 * _MM, 400 * _MM),
                            step=1 * _MM, label="Image width", cli="width-mm", app="basic", shown=0.16,
                            doc="Lateral width of the image (default: the pattern's).")
-    length: float = setting(None, "m", low=0.0, low_open=True, optional=True, soft=(10 * _MM, 400 * _MM),
+    length: float = setting(None, "m", low=MIN_IMAGE_LENGTH, high=MAX_IMAGE_LENGTH, optional=True,
+                            soft=(10 * _MM, 400 * _MM),
                             step=1 * _MM, label="Image length", cli="length-mm", app="basic", shown=0.03,
                             doc="Circumferential length of the image (default: the pattern's).")
-    resolution: float = setting(None, "1/m", low=0.0, low_open=True, optional=True, cli="px-per-mm",
+    resolution: float = setting(None, "1/m", low=MIN_RESOLUTION, high=MAX_RESOLUTION, optional=True, cli="px-per-mm",
                                 doc="Pixels per length, instead of width and length.")
-    element_size: float = setting(1e-3, "m", low=0.0, low_open=True, soft=(0.5 * _MM, 4 * _MM), step=0.25 * _MM,
+    element_size: float = setting(1e-3, "m", low=MIN_ELEMENT_SIZE, high=MAX_ELEMENT_SIZE, soft=(0.5 * _MM, 4 * _MM),
+                                  step=0.25 * _MM,
                                   cli="element-mm", app="basic",
                                   doc="Element size of the computation grid (the paper's discretisation).")
     method: str = setting(None, kind=str, choices=SEGMENTATION_METHODS, optional=True, label="Segmentation",
@@ -115,7 +120,8 @@ class TreadDesign(Section):
                             "repeated, or the pitch sequence laid out at the image's pitch lengths).")
     tire_size: str = setting(None, kind=str, optional=True, app="advanced", shown="205/55R16",
                              doc="ISO metric tire size giving the circumference.")
-    circumference: float = setting(None, "m", low=0.0, low_open=True, optional=True, soft=(0.5, 3.0), app="advanced",
+    circumference: float = setting(None, "m", low=MIN_CIRCUMFERENCE, high=MAX_CIRCUMFERENCE, optional=True,
+                                   soft=(0.5, 3.0), app="advanced",
                                    shown=1.985, doc="Tread band circumference.")
     pitch_sequence: str = setting(None, kind=str, optional=True, cli="pitch-sequence", app="advanced", shown="",
                                   doc="Pitch letters around the circumference, e.g. SMLLMS ('' repeats the image; an "
