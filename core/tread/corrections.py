@@ -49,7 +49,8 @@ class Stroke:
 
 
 def _finite(value, where):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value):
+    number = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+    if not number or not math.isfinite(value):
         raise TreadexError(f"{where}: expected a finite number, got {describe(value)}")
     return float(value)
 
@@ -175,8 +176,8 @@ def apply_strokes(contact, pixel_size, strokes):
         covered = stroke_mask(contact.shape, pixel_size, stroke)
         if not covered.any():
             first = stroke.points[0]
+            length, width = contact.shape[0] * pixel_size[0] * mm, contact.shape[1] * pixel_size[1] * mm
             raise TreadexError(f"strokes[{index}]: the {stroke.mode} stroke from ({first[0] * mm:g}, "
-                               f"{first[1] * mm:g}) mm covers no pixel of the image "
-                               f"({contact.shape[0] * pixel_size[0] * mm:g} x {contact.shape[1] * pixel_size[1] * mm:g} mm)")
+                               f"{first[1] * mm:g}) mm covers no pixel of the image ({length:g} x {width:g} mm)")
         contact[covered] = stroke.mode == "paint"
     return contact

@@ -30,7 +30,7 @@ References
 import numpy as np
 
 from ..errors import TreadexError
-from .segmentation import block_mean, reduction
+from .reduction import block_mean, whole_factor
 
 #: Largest rotation looked for [deg].
 MAX_ROTATION = 10.0
@@ -81,7 +81,7 @@ def estimate_rotation(grey, max_rotation=MAX_ROTATION, step=ROTATION_STEP):
     grey = np.asarray(grey, dtype=np.float32)
     if min(grey.shape) < MIN_DESKEW_SIZE:
         return 0.0  # too few pixels along a groove to measure its angle
-    small = block_mean(grey, reduction(grey.shape, GEOMETRY_PIXELS))
+    small = block_mean(grey, whole_factor(grey.shape, GEOMETRY_PIXELS))
     if float(small.max() - small.min()) < 1e-6:
         return 0.0
     edges = canny(small, sigma=1.5, mode="nearest")
@@ -165,7 +165,7 @@ def auto_crop_box(grey):
 
     grey = np.asarray(grey, dtype=np.float32)
     rows, cols = grey.shape
-    k = reduction(grey.shape, GEOMETRY_PIXELS)
+    k = whole_factor(grey.shape, GEOMETRY_PIXELS)
     small = block_mean(grey, k)  # the shares average the noise out along each row and column
     frame = np.concatenate([small[0], small[-1], small[:, 0], small[:, -1]])
     level = float(np.median(frame))

@@ -153,6 +153,20 @@ def check_decoded_size(path, max_bytes=None):
     return plane
 
 
+def check_decode_memory(path):
+    """Refuse an image whose decoding would exceed the memory budget, from its header; return the estimate [bytes].
+
+    The decoded pixels, their float32 copy per channel (:func:`image_to_grey`), the grey level
+    and the opacity are counted.
+    """
+    from ..budget import check_grid
+
+    (rows, cols), size, shape = decoded_layout(path)
+    channels = shape[2] if len(shape) == 3 and shape[2] <= 4 else 1
+    need = size + float(rows) * cols * (4 * channels + 4 + 1)
+    return check_grid(f"image: {path}", (rows, cols), "decoded image", need, "use an image of fewer pixels")
+
+
 def _first_line(exc):
     text = str(exc).strip()
     return text.splitlines()[0] if text else type(exc).__name__
@@ -192,7 +206,9 @@ def decode_tread_image(path, max_pixels=MAX_PIXELS):
     import imageio.v3 as iio
 
     path = Path(path)
-    check_pixel_limit(check_decoded_size(path), max_pixels, str(path))
+    plane = check_decoded_size(path)
+    check_pixel_limit(plane, max_pixels, str(path))
+    check_decode_memory(path)
     try:
         if path.suffix.lower() in _TIFF_SUFFIXES:
             import tifffile

@@ -25,8 +25,9 @@ value T from a rib-factor law (:mod:`core.tread.rib_factor`).
 * **Annotations** are keyed by a point (mm from the image's top-left corner,
   along the rows then across) rather than by id, so they survive
   re-thresholding. Each region's own key point is its deepest pixel (largest
-  d; the one nearest the centroid among equals), the most stable point inside it. A point that falls on contact is moved to
-  the nearest groove pixel within :data:`SNAP_DISTANCE`.
+  d; the one nearest the centroid among equals), the most stable point inside it.
+  A point that falls on contact is moved to the nearest groove pixel within
+  :data:`SNAP_DISTANCE`.
 """
 
 import json
@@ -37,8 +38,9 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import TreadexError, describe
-from .rib_factor import rib_factor_law
 from ..units import MILLIMETRE
+from .reduction import whole_factor
+from .rib_factor import rib_factor_law
 
 #: An annotation point on contact snaps to the nearest groove pixel within this [m].
 SNAP_DISTANCE = 1e-3
@@ -338,7 +340,7 @@ def width_reduction(shape, max_pixels=WIDTH_PIXELS):
     >>> width_reduction((1400, 1400)), width_reduction((2048, 2048)), width_reduction((4096, 4096))
     (1, 2, 3)
     """
-    return max(1, int(math.ceil(math.sqrt(shape[0] * shape[1] / max_pixels) - 1e-9)))
+    return whole_factor(shape, max_pixels)
 
 
 def _reduced(groove, k):

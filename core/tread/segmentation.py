@@ -59,6 +59,7 @@ import numpy as np
 
 from .. import _checks
 from ..errors import TreadexError, describe
+from .reduction import block_mean, whole_factor
 
 #: Contact specks and groove holes with an area at or below this are cleaned away [m²].
 CLEANUP_AREA = 0.25e-6
@@ -316,34 +317,7 @@ def reduction(shape, max_pixels=ANALYSIS_PIXELS):
     >>> reduction((1024, 1024)), reduction((4096, 4096))
     (1, 4)
     """
-    from .regions import width_reduction
-
-    return width_reduction(shape, max_pixels)
-
-
-def block_mean(values, k):
-    """Means of ``k`` × ``k`` blocks (edge blocks padded with their last row and column), float32.
-
-    Examples
-    --------
-    >>> block_mean(np.arange(16.0).reshape(4, 4), 2).tolist()
-    [[2.5, 4.5], [10.5, 12.5]]
-    """
-    values = np.asarray(values)
-    if k == 1:
-        return values.astype(np.float32, copy=False)
-    if values.dtype != bool:
-        values = values.astype(np.float32, copy=False)
-    rows, cols = values.shape
-    if rows % k or cols % k:
-        values = np.pad(values, ((0, -rows % k), (0, -cols % k)), mode="edge")
-    # a mask is counted in whole numbers (no float copy of the image), grey levels in float32
-    counted = np.uint16 if values.dtype == bool else np.float32
-    total = np.zeros((values.shape[0] // k, values.shape[1] // k), dtype=counted)
-    for i in range(k):  # k² strided views: no copy of the image
-        for j in range(k):
-            total += values[i::k, j::k]
-    return total.astype(np.float32) / np.float32(k * k)
+    return whole_factor(shape, max_pixels)
 
 
 def _interpolation(size, k):

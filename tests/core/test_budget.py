@@ -109,3 +109,19 @@ def test_the_tread_pipeline_refuses_an_image_band_or_deskew_beyond_the_budget_be
     with pytest.raises(TreadexError, match=r"^band \(15 m around, 500 pitches\): 1,500,750 stretched image rows need"):
         analyse_tread_image(image_to_grey(np.tile(bars[:1, :300], (3000, 1))), width=30e-3, length=30e-3,
                             element_size=20e-3, circumference=15.0)
+
+
+def test_an_image_is_refused_by_the_budget_from_its_header_before_it_is_decoded(tmp_path, monkeypatch):
+    import imageio.v3 as iio
+    import numpy as np
+
+    from core.tread.image import check_decode_memory, decode_tread_image
+
+    path = tmp_path / "rgb.png"
+    iio.imwrite(path, np.zeros((200, 300, 3), dtype=np.uint8))
+    # 60,000 pixels: 3 B decoded, 12 B as float32 channels, 5 B of grey and opacity
+    assert check_decode_memory(path) == 60_000 * 20
+    monkeypatch.setenv("TREADEX_MEMORY_MB", "1")
+    with pytest.raises(TreadexError, match=r"^image: .*rgb.png would need a 200 × 300 decoded image \(≈ 1.2 MB\), "
+                                           r"above the 1 MB budget"):
+        decode_tread_image(path)
