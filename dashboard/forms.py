@@ -18,6 +18,8 @@ from functools import partial
 
 import panel as pn
 import param
+
+from core._settings import range_rule
 from panel.viewable import Viewer
 
 
@@ -46,13 +48,20 @@ def _number_limits(p, value):
 
 
 def refusal(p, value, error):
-    """The one-line message of a value that parameter ``p`` refused with ``error``."""
+    """The one-line message of a value that parameter ``p`` refused with ``error``.
+
+    A number outside the bounds is told the rule in the design's own words (core's
+    :func:`~core._settings.range_rule`, with open and closed bounds), in the unit its
+    label shows.
+    """
     low, high = p.bounds if isinstance(p, param.Number) and p.bounds else (None, None)
-    if isinstance(value, (int, float)) and not isinstance(value, bool) and (
-            not math.isfinite(value) or (low is not None and value < low) or (high is not None and value > high)):
-        span = (f"at least {low:g}" if high is None else f"at most {high:g}" if low is None
-                else f"between {low:g} and {high:g}")
-        return f"{p.label}: {value:g} refused: it must be {span}"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        if not math.isfinite(value):
+            return f"{p.label}: {value:g} refused: it must be finite"
+        low_open, high_open = (not i for i in getattr(p, "inclusive_bounds", (True, True)))
+        rule = range_rule(value, low, high, low_open, high_open)
+        if rule:
+            return f"{p.label}: {value:g} refused: it {rule}"
     return f"{p.label}: {value!r} refused ({str(error).splitlines()[0]})"
 
 

@@ -52,12 +52,12 @@ def test_an_edit_sets_the_setting_and_a_refused_value_is_put_back():
         bands.value_throttled = 500
     assert settings.lateral_bands == 6
     assert bands.value == 6
-    assert messages == ["Lateral bands: 500 refused: it must be between 1 and 40"]
-    for typed in (-5.0, 0.0, 1e9):  # outside the speed's bounds (1, 400) km/h
+    assert messages == ["Lateral bands: 500 refused: it must lie in [1, 200]"]  # the design's own bounds
+    for typed in (-5.0, 0.0, 1e9):  # outside the speed's bounds [0.1, 500] km/h
         with param.edit_constant(speed):
             speed.value_throttled = typed
         assert settings.speed == 95.0 and speed.value == 95.0
-        assert messages[-1] == f"Speed [km/h]: {typed:g} refused: it must be between 1 and 400"
+        assert messages[-1] == f"Speed [km/h]: {typed:g} refused: it must lie in [0.1, 500]"
 
 
 @pytest.mark.filterwarnings(

@@ -43,7 +43,7 @@ def test_us_units_convert_values_bounds_and_labels_and_back():
     assert op.load == pytest.approx(4000 / POUND_FORCE)
     assert op.speed == pytest.approx(80 * KMH / MPH)
     assert op.param.load.label == "Load [lbf]" and op.param.speed.label == "Speed [mph]"
-    assert op.param.speed.bounds[1] == pytest.approx(400 * KMH / MPH)
+    assert op.param.speed.bounds[1] == pytest.approx(500 * KMH / MPH)  # the design's bound, in mph
     assert op.si()["load"] == pytest.approx(4000.0) and op.si()["speed"] == pytest.approx(80 * KMH)
     op.units = "SI"
     assert op.load == pytest.approx(4000.0) and op.param.load.label == "Load [N]"
