@@ -30,7 +30,7 @@ References
 import numpy as np
 
 from ..errors import TreadexError
-from .reduction import block_mean, whole_factor
+from ._reduction import block_mean, whole_factor
 
 #: Largest rotation looked for [deg].
 MAX_ROTATION = 10.0

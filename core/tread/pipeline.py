@@ -530,9 +530,9 @@ def _element_size(element_size):
     return size, size
 
 
-#: Plausible circumference of a tread band [m]: a 0.3 m castor wheel to a 15 m band (the largest mining
-#: tires are 4 m across, 12.6 m around).
-MIN_CIRCUMFERENCE, MAX_CIRCUMFERENCE = 0.3, 15.0
+#: Plausible circumference of a tread band [m]: 0.1 m (a 32 mm model or castor wheel; a pitch sequence of
+#: a few 30 mm pitches makes such a short band too) to 15 m (the largest mining tires are 4 m across, 12.6 m around).
+MIN_CIRCUMFERENCE, MAX_CIRCUMFERENCE = 0.1, 15.0
 
 
 def _circumference(circumference, tire_size):

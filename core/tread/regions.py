@@ -39,7 +39,7 @@ import numpy as np
 
 from ..errors import TreadexError, describe
 from ..units import MILLIMETRE
-from .reduction import whole_factor
+from ._reduction import whole_factor
 from .rib_factor import rib_factor_law
 
 #: An annotation point on contact snaps to the nearest groove pixel within this [m].

@@ -59,7 +59,7 @@ import numpy as np
 
 from .. import _checks
 from ..errors import TreadexError, describe
-from .reduction import block_mean, whole_factor
+from ._reduction import block_mean, whole_factor
 
 #: Contact specks and groove holes with an area at or below this are cleaned away [m²].
 CLEANUP_AREA = 0.25e-6
