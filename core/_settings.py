@@ -89,6 +89,47 @@ def setting(default, unit="", kind=float, low=None, high=None, low_open=False, h
     return field(default=default, metadata=spec)
 
 
+#: A number typed within this relative distance of a bound as shown (:func:`typed_bound`, 12 digits) is that bound.
+BOUND_TOLERANCE = 1e-11
+
+
+def typed_bound(bound, scale):
+    """A bound as it is shown and typed in a unit of SI size ``scale``: to 12 significant digits.
+
+    ``500 km/h`` is 138.88… m/s, and 138.88… / (1000/3600) is not exactly 500: shown
+    and compared to 12 digits it is, so a designer who types the bound gets it.
+
+    Examples
+    --------
+    >>> from core.units import KMH
+    >>> 500 * KMH / KMH == 500, typed_bound(500 * KMH, KMH) == 500
+    (False, True)
+    """
+    return bound if scale == 1.0 else float(f"{bound / scale:.12g}")
+
+
+def si_value(typed, scale, spec):
+    """The SI value of a number typed in a unit of SI size ``scale``: ``typed * scale``, a bound kept exact.
+
+    A value typed equal to a bound as shown (:func:`typed_bound`) is that bound, so a
+    round-off of the conversion (the 0.05 mm element as 0.0019685 in, and back as
+    4.9999999999999996e-05 m) never puts it outside.
+
+    Examples
+    --------
+    >>> spec = {"low": 5e-05, "high": 0.02}
+    >>> 5e-05 / 0.0254 * 0.0254 == 5e-05, si_value(5e-05 / 0.0254, 0.0254, spec) == 5e-05
+    (False, True)
+    """
+    if scale == 1.0 or isinstance(typed, bool) or not isinstance(typed, (int, float)):
+        return typed
+    for bound in ("low", "high"):
+        value = spec.get(bound)
+        if value is not None and math.isclose(typed, typed_bound(value, scale), rel_tol=BOUND_TOLERANCE):
+            return value
+    return typed * scale
+
+
 def label_of(name, spec):
     """The label a field is shown with ("Element size"), without its unit."""
     return spec.get("label") or name.replace("_", " ").capitalize()

@@ -22,8 +22,8 @@ import dataclasses
 
 import param
 
-from core._settings import label_of
-from core.design import design_fields
+from core._settings import label_of, si_value, typed_bound
+from core.design import design_fields, field_at
 
 from . import units as du
 
@@ -52,6 +52,7 @@ class UnitAware(param.Parameterized):
 
     _quantities = {}
     _paths = {}
+    _fields = {}  # every parameter that shows a declared field → its path (bounds kept exact on the way back)
 
     units = param.Selector(default="SI", objects=list(du.SYSTEMS), precedence=HIDDEN,
                            doc="Unit system of the values, labels and bounds.")
@@ -84,17 +85,25 @@ class UnitAware(param.Parameterized):
         with param.parameterized.batch_call_watchers(self):
             updates = {}
             for name, quantity in self._quantities.items():
-                ratio = du.factor(event.old, quantity) / du.factor(event.new, quantity)
+                old, new = du.factor(event.old, quantity), du.factor(event.new, quantity)
                 p = self.param[name]
-                for attr in ("bounds", "softbounds"):
-                    limits = getattr(p, attr, None)
-                    if limits is not None:
-                        setattr(p, attr, tuple(None if v is None else v * ratio for v in limits))
-                if getattr(p, "step", None) is not None:
-                    p.step = p.step * ratio
+                spec = field_at(self._fields[name]).spec if name in self._fields else None
+                if spec is not None:  # from the declaration, so that a bound is the same number in both systems
+                    p.bounds = tuple(None if b is None else typed_bound(b, new) for b in (spec["low"], spec["high"]))
+                    if spec["soft"] is not None:
+                        p.softbounds = tuple(b / new for b in spec["soft"])
+                    if spec["step"] is not None:
+                        p.step = spec["step"] / new
+                else:
+                    for attr in ("bounds", "softbounds"):
+                        limits = getattr(p, attr, None)
+                        if limits is not None:
+                            setattr(p, attr, tuple(None if v is None else v * old / new for v in limits))
+                    if getattr(p, "step", None) is not None:
+                        p.step = p.step * old / new
                 value = getattr(self, name)
                 if value is not None:
-                    updates[name] = value * ratio
+                    updates[name] = _shown(si_value(value, old, spec or {}), new, spec or {})
             self.param.update(updates)
             self._relabel()
 
@@ -105,8 +114,9 @@ class UnitAware(param.Parameterized):
             if name in ("name", "units"):
                 continue
             value = getattr(self, name)
-            if name in self._quantities:
-                value = du.to_si(self.units, self._quantities[name], value)
+            if name in self._quantities and value is not None:
+                spec = field_at(self._fields[name]).spec if name in self._fields else {}
+                value = si_value(value, du.factor(self.units, self._quantities[name]), spec)
             values[name] = list(value) if isinstance(value, tuple) else value
         return values
 
@@ -158,6 +168,14 @@ class UnitAware(param.Parameterized):
         return sorted(names, key=self._precedence)
 
 
+def _shown(si, size, spec):
+    """An SI value in a display unit of SI size ``size``; a bound as the very number the bounds show."""
+    for bound in ("low", "high"):
+        if spec.get(bound) is not None and si == spec[bound]:
+            return typed_bound(spec[bound], size)
+    return si / size
+
+
 def _form_of(field):
     return field.spec["form"] or field.section
 
@@ -181,7 +199,7 @@ def _parameter(field, precedence):
         return param.String(default=value or "", **common)
     size = du.factor("SI", spec["quantity"] or "plain")
     scaled = (lambda v: v) if kind is int or size == 1.0 else (lambda v: v / size)
-    bounds = tuple(None if b is None else scaled(b) for b in (spec["low"], spec["high"]))
+    bounds = tuple(None if b is None else b if kind is int else typed_bound(b, size) for b in (spec["low"], spec["high"]))
     extra = dict(bounds=bounds, inclusive_bounds=(not spec["low_open"], not spec["high_open"]))
     if spec["soft"] is not None:
         extra["softbounds"] = tuple(scaled(b) for b in spec["soft"])
@@ -208,7 +226,7 @@ def declared_settings(form, doc=""):
         if field.spec["kind"] is float and quantity not in (None, "plain"):
             quantities[name] = quantity
     return type(f"Declared{form.title()}Settings", (UnitAware,),
-                {"__doc__": doc, "_quantities": quantities, "_paths": paths, **params})
+                {"__doc__": doc, "_quantities": quantities, "_paths": paths, "_fields": dict(paths), **params})
 
 
 def before(settings_class, name):

@@ -22,6 +22,7 @@ import dataclasses
 from pathlib import Path
 from typing import NamedTuple
 
+from .._settings import si_value
 from ..errors import TreadexError
 from ..units import MILLIMETRE
 from ._common import add_units_option, positive
@@ -53,6 +54,7 @@ class Setting(NamedTuple):
     us_stem: str = None
     us_scale: float = 1.0
     us_unit: str = ""
+    spec: dict = None  #: the field's declaration, whose bounds and choices the option is checked against
 
 
 def _number_text(kind):
@@ -84,11 +86,11 @@ def declared_options(part):
         doc = spec["doc"].rstrip(".").replace("%", "%%")  # argparse formats help with %
         kind = spec["kind"]
         if kind is bool:
-            options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=FLAG))
+            options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=FLAG, spec=spec))
             continue
         if kind is str:
             metavar = f.name.upper() if spec["choices"] is None else "|".join(spec["choices"])
-            options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=str, metavar=metavar))
+            options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=str, metavar=metavar, spec=spec))
             continue
         unit, scale = display_unit(spec["quantity"] or "plain", "SI")
         shown = f" [{unit}]".replace("%", "%%") if unit else ""
@@ -97,7 +99,7 @@ def declared_options(part):
             us_unit, us_scale = display_unit(spec["quantity"], "US")
             us = dict(us_stem=spec["cli_us"], us_scale=us_scale, us_unit=us_unit)
         options.append(Setting(spec["cli"], f.name, f"{doc}{shown} ({DEFAULT})", scale, unit, _number_text(kind),
-                               **us))
+                               spec=spec, **us))
     return tuple(options)
 
 
@@ -242,8 +244,9 @@ def _given(args, settings, prefix, cls):
             value = getattr(args, _dest(prefix, stem), None) if stem else None
             if value is None:
                 continue
-            check_in_option_unit(f"--{prefix}{stem}", value, _spec(cls, s.field), scale, unit)
-            changes[s.field] = value * scale if scale != 1.0 else value
+            spec = s.spec if s.spec is not None else _spec(cls, s.field)
+            check_in_option_unit(f"--{prefix}{stem}", value, spec, scale, unit)
+            changes[s.field] = si_value(value, scale, spec)
     return changes
 
 
@@ -467,10 +470,11 @@ def design_from_args(args):
 
 
 def apply_set_options(args, design):
-    """``design`` with the ``--set PATH=VALUE`` assignments applied in order (each checked as typed)."""
+    """``design`` with the ``--set PATH=VALUE`` assignments applied (each checked as typed, all at once)."""
     from ..design.edit import parse_assignment
 
+    changes = {}  # together, so that fields a rule ties (one run length) change at once; a later one wins
     for text in getattr(args, "set_fields", None) or ():
         path, value = parse_assignment(text, where="--set")
-        design = design.replace(path, value)
-    return design
+        changes[path] = value
+    return design.replace(changes) if changes else design

@@ -11,8 +11,9 @@ import json
 import math
 from dataclasses import dataclass
 
-from .._settings import Section, range_rule
+from .._settings import BOUND_TOLERANCE, Section, range_rule, si_value, typed_bound
 from ..errors import TreadexError, describe
+from .sections import SECTIONS
 from ..units import (CUBIC_INCH, DISPLAY, INCH, KMH, MEGAPASCAL, MILLIMETRE, MPH, NEWTON_PER_CUBIC_MILLIMETRE,
                      POUND_FORCE, POUND_MASS, PSI, SQUARE_INCH)
 
@@ -107,13 +108,9 @@ def design_fields(design=None):
     >>> next(f for f in fields if f.path == "mechanics.section.rib_ratio").value
     0.5
     """
-    from .project import Design
-    from .sections import SECTIONS
-
-    design = Design() if design is None else design
     out = []
-    for name in SECTIONS:
-        _walk(getattr(design, name), name, name, out)
+    for name, cls in SECTIONS.items():
+        _walk(cls() if design is None else getattr(design, name), name, name, out)
     return tuple(out)
 
 
@@ -141,11 +138,11 @@ def field_at(path):
     fields = {f.path: f for f in design_fields()}
     if path in fields:
         return fields[path]
-    from .project import Design
-
     parts = str(path).split(".")
-    node = Design()
-    for depth, part in enumerate(parts):
+    if parts[0] not in SECTIONS:
+        raise TreadexError(f"{path}: unknown section; valid: {', '.join(SECTIONS)}")
+    node = SECTIONS[parts[0]]()
+    for depth, part in enumerate(parts[1:], start=1):
         if not dataclasses.is_dataclass(node):
             raise TreadexError(f"{path}: {'.'.join(parts[:depth])} has no fields")
         names = [f.name for f in dataclasses.fields(node)]
@@ -294,7 +291,7 @@ def parse_assignment(text, where="--set"):
                 raise TreadexError(f"{flag}: expected an integer, got {raw!r}")
             value = int(raw) if raw.lstrip("+-").isdigit() else int(value)
         check_typed(flag, value, spec, scale, unit)
-        return path, value * scale if scale != 1.0 else value
+        return path, si_value(value, scale, spec)
     try:
         value = json.loads(raw)
     except ValueError:
@@ -312,8 +309,11 @@ def check_typed(flag, value, spec, scale=1.0, unit=""):
     """
     if not math.isfinite(value):
         raise TreadexError(f"{flag}: must be finite, got {value}")
-    low = None if spec["low"] is None else spec["low"] / scale
-    high = None if spec["high"] is None else spec["high"] / scale
+    low = None if spec["low"] is None else typed_bound(spec["low"], scale)
+    high = None if spec["high"] is None else typed_bound(spec["high"], scale)
+    for bound in (low, high):  # a bound typed as shown is the bound (si_value keeps it exact)
+        if bound is not None and math.isclose(value, bound, rel_tol=BOUND_TOLERANCE):
+            value = bound
     u = f" {unit}" if unit else ""
     rule = range_rule(value, low, high, spec["low_open"], spec["high_open"], u)
     if rule:

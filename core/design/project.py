@@ -161,6 +161,21 @@ class Design:
             raise TreadexError(f"project: {path} is larger than {MAX_PROJECT_BYTES // 2**20} MB")
         return cls.from_json(path.read_bytes(), source=str(path))
 
+    @staticmethod
+    def json_schema():
+        """The JSON Schema (draft 2020-12) of a project file, from the field declarations (:mod:`core.design.schema`).
+
+        Examples
+        --------
+        >>> Design.json_schema()["$defs"]["operating"]["properties"]["load"]["maximum"]
+        1000000.0
+        """
+        from .schema import project_schema
+
+        import copy
+
+        return copy.deepcopy(project_schema())
+
     # ---------------------------------------------------------------- identity
     @cached_property
     def key(self):

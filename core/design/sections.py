@@ -102,7 +102,7 @@ class TreadDesign(Section):
                            doc="Dark pixels are contact (ink footprints).")
     depth_map: bool = setting(None, kind=bool, optional=True, cli="depth-map", app="basic", shown=False,
                               doc="Grey is rubber height over tread depth (1 contact, 0 groove floor).")
-    cleanup_area: float = setting(CLEANUP_AREA, "m^2", low=0.0, cli="cleanup-mm2",
+    cleanup_area: float = setting(CLEANUP_AREA, "m^2", low=0.0, high=1e-4, cli="cleanup-mm2",
                                   doc="Specks and holes up to this area are removed.")
     deskew: bool = setting(None, kind=bool, optional=True, cli="deskew", app="basic", shown=False,
                            doc="Turn the image to the rolling direction of its circumferential grooves first.")
@@ -268,13 +268,14 @@ class FootprintDesign(Section):
     """The global pressure distribution G: a parametric shape, or a measured pressure map (SI)."""
 
     _name = "footprint"
+    # plausible sizes (beyond them an input is a typing slip): a contact patch from 10 mm to 1 m
 
     kind: str = setting("parametric", kind=str, choices=("parametric", "measured"), cli="kind", app="basic",
                         doc="Parametric footprint, or a measured pressure map (a CSV grid or an image).")
-    length: float = setting(0.14, "m", low=0.0, low_open=True, soft=(60 * _MM, 300 * _MM), step=1 * _MM,
+    length: float = setting(0.14, "m", low=10 * _MM, high=1.0, soft=(60 * _MM, 300 * _MM), step=1 * _MM,
                             label="Contact length", cli="length-mm", app="basic",
                             doc="Centre contact length L (or the length a measured map covers).")
-    width: float = setting(0.14, "m", low=0.0, low_open=True, soft=(60 * _MM, 300 * _MM), step=1 * _MM,
+    width: float = setting(0.14, "m", low=10 * _MM, high=1.0, soft=(60 * _MM, 300 * _MM), step=1 * _MM,
                            label="Contact width", cli="width-mm", app="basic",
                            doc="Contact width W, at most the tread width (or the width a measured map covers).")
     shoulder_ratio: float = setting(1.0, low=0.0, high=2.0, step=0.05, cli="shoulder-ratio", app="basic",
@@ -358,7 +359,7 @@ class RoadDesign(Section):
     poisson: float = setting(DEFAULT_POISSON, low=0.0, high=0.5, low_open=True, high_open=True, step=0.01,
                              label="Poisson's ratio", cli="poisson", cli_part="contact", app="advanced",
                              doc="Half-space: Poisson's ratio of the tread rubber (E* = E/(1 - nu^2)).")
-    contact_element_size: float = setting(None, "m", low=0.0, low_open=True, high=0.05, optional=True,
+    contact_element_size: float = setting(None, "m", low=0.01 * _MM, high=50 * _MM, optional=True,
                                           soft=(0.1 * _MM, 2 * _MM), step=0.05 * _MM, label="Contact cell",
                                           cli="contact-element-mm", cli_part="contact", app="advanced",
                                           shown=0.5 * _MM,
@@ -450,9 +451,10 @@ class MechanicsDesign(Section):
     """The FE tread section and the sampling of its static and dynamic analyses (SI)."""
 
     _name = "mechanics"
+    # FE elements from 0.025 to 5 mm: a tread block is some 5-40 mm wide
 
     section: TreadSection = setting(TreadSection(rib_ratio=0.5), kind=TreadSection, doc="Geometry and compound.")
-    element_size: float = setting(0.254e-3, "m", low=0.0, low_open=True, soft=(0.1 * _MM, 1.5 * _MM),
+    element_size: float = setting(0.254e-3, "m", low=0.025 * _MM, high=5 * _MM, soft=(0.1 * _MM, 1.5 * _MM),
                                   step=0.01 * _MM, label="Static element size", app="advanced",
                                   doc="Element size of the static analyses.")
     steps: int = setting(paper.STEPS, kind=int, low=8, high=4096, soft=(8, 1024), app="advanced",
@@ -536,7 +538,7 @@ class BeltDesign(Section):
     upper_frequency: float = setting(2000.0, "Hz", low=20.0, high=20e3, soft=(200.0, 5000.0),
                                      label="Response upper frequency", cli="fmax", app="advanced",
                                      doc="Upper frequency of the response's outputs (the top 1/3-octave band's centre).")
-    mode_cutoff: float = setting(4000.0, "Hz", low=0.0, low_open=True, high=1e5, soft=(500.0, 10000.0),
+    mode_cutoff: float = setting(4000.0, "Hz", low=20.0, high=1e5, soft=(500.0, 10000.0),
                                  label="Mode cutoff", cli="mode-cutoff", app="advanced",
                                  doc="Modes with a natural frequency up to this are summed (at least the upper "
                                      "frequency).")
