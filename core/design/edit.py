@@ -13,9 +13,21 @@ from dataclasses import dataclass
 
 from .._settings import BOUND_TOLERANCE, Section, range_rule, si_value, typed_bound
 from ..errors import TreadexError, describe
+from ..units import (
+    CUBIC_INCH,
+    DISPLAY,
+    INCH,
+    KMH,
+    MEGAPASCAL,
+    MILLIMETRE,
+    MPH,
+    NEWTON_PER_CUBIC_MILLIMETRE,
+    POUND_FORCE,
+    POUND_MASS,
+    PSI,
+    SQUARE_INCH,
+)
 from .sections import SECTIONS
-from ..units import (CUBIC_INCH, DISPLAY, INCH, KMH, MEGAPASCAL, MILLIMETRE, MPH, NEWTON_PER_CUBIC_MILLIMETRE,
-                     POUND_FORCE, POUND_MASS, PSI, SQUARE_INCH)
 
 
 def replace(design, changes, value=dataclasses.MISSING):

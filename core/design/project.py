@@ -28,17 +28,19 @@ from .._settings import canonical_digest
 from ..errors import TreadexError, describe
 from ..jsonfile import parse_json
 from ..rolling.run import TreadCompound
-from .sections import (SECTIONS, UNIT_SYSTEMS, AnalysisDesign, BeltDesign, CalculatorDesign, FootprintDesign,
-                       MechanicsDesign, OperatingDesign, RoadDesign, TreadDesign)
-
-#: ``format`` tag of project files.
-FORMAT = "treadex-project"
-#: Version of the project format this treadex writes (it reads 1 and 2).
-VERSION = 2
-#: Largest project file read [bytes] (embedded files included).
-MAX_PROJECT_BYTES = 64 * 1024 * 1024
-#: Deepest nesting of JSON objects and lists a project file may have.
-MAX_NESTING = 12
+from .fileformat import FORMAT, MAX_NESTING, MAX_PROJECT_BYTES, VERSION
+from .sections import (
+    SECTIONS,
+    UNIT_SYSTEMS,
+    AnalysisDesign,
+    BeltDesign,
+    CalculatorDesign,
+    FootprintDesign,
+    MechanicsDesign,
+    OperatingDesign,
+    RoadDesign,
+    TreadDesign,
+)
 
 
 @functools.lru_cache(maxsize=64)
@@ -170,9 +172,9 @@ class Design:
         >>> Design.json_schema()["$defs"]["operating"]["properties"]["load"]["maximum"]
         1000000.0
         """
-        from .schema import project_schema
-
         import copy
+
+        from .schema import project_schema
 
         return copy.deepcopy(project_schema())
 

@@ -110,7 +110,7 @@ def section_schema(cls, default=None):
 @functools.cache
 def project_schema():
     """The JSON Schema of a project file (cached: treat it as read-only)."""
-    from .project import FORMAT, VERSION
+    from .fileformat import FORMAT, VERSION
     from .sections import SECTIONS, UNIT_SYSTEMS
     from .v1 import _FIELDS as V1_SETTINGS
 

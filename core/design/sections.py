@@ -20,17 +20,25 @@ from .._settings import Section, encode, setting
 from ..embedded import EmbeddedFile
 from ..errors import TreadexError
 from ..mechanics.section import TreadSection
-from ..response.belt import MODELS as BELT_MODELS, Belt
+from ..response.belt import MODELS as BELT_MODELS
+from ..response.belt import Belt
 from ..road.halfspace import DEFAULT_POISSON
 from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness
 from ..rolling.run import TreadCompound
 from ..tread.geometry import CROP_MODES
 from ..tread.grid import MAX_ELEMENT_SIZE, MIN_ELEMENT_SIZE
-from ..tread.image import (MAX_IMAGE_LENGTH, MAX_IMAGE_WIDTH, MAX_RESOLUTION, MIN_IMAGE_LENGTH, MIN_IMAGE_WIDTH,
-                           MIN_RESOLUTION)
+from ..tread.image import (
+    MAX_IMAGE_LENGTH,
+    MAX_IMAGE_WIDTH,
+    MAX_RESOLUTION,
+    MIN_IMAGE_LENGTH,
+    MIN_IMAGE_WIDTH,
+    MIN_RESOLUTION,
+)
 from ..tread.pipeline import MAX_CIRCUMFERENCE, MIN_CIRCUMFERENCE
 from ..tread.rib_factor import LAW_NAMES
-from ..tread.segmentation import CLEANUP_AREA, METHODS as SEGMENTATION_METHODS
+from ..tread.segmentation import CLEANUP_AREA
+from ..tread.segmentation import METHODS as SEGMENTATION_METHODS
 from ..units import KMH
 
 #: Plausible ranges of the operating point (a physical bound, not a numerical one: beyond them an input is a

@@ -61,7 +61,7 @@ class RollingOptions:
     masks: dict = field(default_factory=dict)  #: user zones: name → (n, m) bool mask
     probes: tuple = ()  #: (row, column) patch elements to follow
     start_row: int = 0  #: tread row at the leading edge at t = 0
-    upper_frequency: float = 2500.0  #: upper frequency of interest [Hz]
+    upper_frequency: float = paper.UPPER_FREQUENCY  #: upper frequency of interest [Hz]
     stiffness: float = None  #: bedding stiffness k [Pa/m]; default E/h of the compound
     reference_percentile: float = DEFAULT_PERCENTILE  #: h_ref percentile of the heights under the patch [%]
     contact: str = "winkler"  #: how the heights become R: "winkler" or "halfspace"
@@ -81,7 +81,7 @@ class RollingRun:
     reference_height: float  #: h_ref used [m]; None with the half-space
     lateral_offset: int  #: tread columns left of the patch (centring) [-]
     warnings: tuple = ()  #: what the run warned about (Nyquist, quasi-static limit)
-    upper_frequency: float = 2500.0  #: upper frequency of interest the run was checked against [Hz]
+    upper_frequency: float = paper.UPPER_FREQUENCY  #: upper frequency of interest the run was checked against [Hz]
     contact: str = "winkler"  #: the contact model that gave R: "winkler" or "halfspace"
     texture: object = None  #: the half-space R of the road strip (:class:`~core.road.halfspace.HalfspacePressure`)
 

@@ -347,16 +347,3 @@ def _plausible_pixel(name, size, pixels=None):
                            f"between {low * 1e3:g} and {high * 1e3:g} mm")
     return size
 
-
-#: Names that moved to :mod:`core.tread.segmentation` (thresholding is not decoding), still importable from here.
-_MOVED_TO_SEGMENTATION = ("CLEANUP_AREA", "DEPTH_STEP", "OTSU_BINS", "OTSU_SAMPLE", "cleanup_pixels", "contact_mask",
-                          "depth_ratios", "otsu_threshold", "remove_small_components")
-
-
-def __getattr__(name):
-    """The moved names, from :mod:`core.tread.segmentation` on first use (no import of it at decode time)."""
-    if name in _MOVED_TO_SEGMENTATION:
-        from . import segmentation
-
-        return getattr(segmentation, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
