@@ -15,7 +15,8 @@ reads and the stages it takes; its cache key in the process's shared
 4. ``pressure``: the nominal pressure F_t / A_c; ``contact``: with ``road.contact ==
    "halfspace"`` the half-space R of the whole road strip, solved once
    (:func:`core.road.halfspace.halfspace_road_pressure`) and windowed per step by the
-   roll (None with the bedding, whose R the roll computes);
+   roll (None with the bedding, whose R the roll computes); ``bedding``: the Winkler
+   bedding's k and h_ref percentile (none with the half-space), keyed by value;
 5. ``roll``: Eq. 7-8 at every step. The method is quasi-static, so the roll does not
    depend on the speed for a run given in revolutions or metres (``speed`` keys it only
    for a duration); ``run`` re-times it to the design's speed
@@ -193,6 +194,7 @@ def simulate(design, cache=None, progress=None, warn=True):
         raise TreadexError(f"simulate: expected a Design, got {type(design).__name__}")
     stages = Evaluation(STAGES, design, RESULTS if cache is None else cache, progress)
     values = {name: stages.value(name) for name in ("tread", "footprint", "contact road", "road", "run")}
+    stages.progress = None  # the stages built later (on first access) report to their own callers
     roll, run = stages.value("roll"), values["run"]
     notes = []
     for name in stages.notes:
@@ -374,17 +376,23 @@ def _contact(inputs):
 def _roll(inputs):
     from .road.halfspace import DEFAULT_POISSON
 
-    analysis, road_contact = inputs.read("analysis"), inputs.read("road.contact_settings")
-    options = RollingOptions(
-        edge_band_fraction=analysis.edge_band_fraction, lateral_bands=analysis.lateral_bands, ribs=analysis.ribs,
-        probes=analysis.probes, start_row=inputs.read("operating.start_row"),
-        upper_frequency=analysis.upper_frequency, stiffness=inputs.read("road.stiffness"),
-        reference_percentile=inputs.read("road.reference_percentile"), contact=road_contact["contact"],
-        poisson=road_contact.get("poisson", DEFAULT_POISSON))
+    contact, bedding = inputs.read("road.contact_settings"), inputs["bedding"]  # Poisson's ratio: the half-space's
+    options = options_of(inputs.read("analysis"), inputs.read("operating.start_row"), bedding["stiffness"],
+                         bedding["reference_percentile"], contact["contact"], contact.get("poisson", DEFAULT_POISSON))
     return simulate_rolling(inputs["tread"].pattern, inputs["footprint"], inputs["road"], inputs.read("operating.load"),
                             inputs["speed"]["speed"], compound=inputs.read("compound"), options=options,
                             previous=inputs.previous, texture=inputs["contact"],
                             **inputs.read("operating.run_length"))
+
+
+def _bedding(inputs):
+    """The Winkler bedding's settings; with the half-space the roll reads none (its R is the solve's)."""
+    from .road.pressure import DEFAULT_PERCENTILE
+
+    if inputs.read("road.contact") == "halfspace":
+        return {"stiffness": None, "reference_percentile": DEFAULT_PERCENTILE}
+    return {"stiffness": inputs.read("road.stiffness"),
+            "reference_percentile": inputs.read("road.reference_percentile")}
 
 
 def _run(inputs):
@@ -479,9 +487,10 @@ STAGES = _declare(
     Stage("pressure", _pressure, reads=("operating.load",), takes=("footprint",), by_value=True),
     Stage("contact", _contact, reads=("road.contact_settings", "compound.modulus"),
           takes=("contact road", "contact grid", "pressure"), record=False),  # it warns of nothing: errors only
+    Stage("bedding", _bedding, reads=("road.contact", "road.stiffness", "road.reference_percentile"), by_value=True),
     Stage("roll", _roll, reads=("analysis", "operating.start_row", "operating.load", "operating.run_length", "compound",
-                                "road.stiffness", "road.reference_percentile", "road.contact_settings"),
-          takes=("tread", "footprint", "road", "extent", "contact", "speed"),
+                                "road.contact_settings"),
+          takes=("tread", "footprint", "road", "extent", "contact", "bedding", "speed"),
           reuse=("tread", "footprint", "extent", "analysis", "operating.start_row")),
     Stage("run", _run, reads=("operating.speed",), takes=("roll",)),
     Stage("response", _response, reads=("belt",), takes=("tread", "run"), record=False),
@@ -495,11 +504,19 @@ STAGES = _declare(
 
 def rolling_options(design):
     """The :class:`~core.rolling.run.RollingOptions` of a design's analysis, road bedding and contact model."""
-    a = design.analysis
+    road = design.road
+    return options_of(design.analysis, design.operating.start_row, road.stiffness, road.reference_percentile,
+                      road.contact, road.poisson)
+
+
+def options_of(analysis, start_row, stiffness, reference_percentile, contact, poisson):
+    """The :class:`~core.rolling.run.RollingOptions` of an analysis section, the start row [-], the bedding
+    (k [Pa/m] or None, h_ref percentile [%]) and the contact model with its Poisson's ratio [-]."""
+    a = analysis
     return RollingOptions(
         edge_band_fraction=a.edge_band_fraction, lateral_bands=a.lateral_bands, ribs=a.ribs, probes=a.probes,
-        start_row=design.operating.start_row, upper_frequency=a.upper_frequency, stiffness=design.road.stiffness,
-        reference_percentile=design.road.reference_percentile, contact=design.road.contact, poisson=design.road.poisson,
+        start_row=start_row, upper_frequency=a.upper_frequency, stiffness=stiffness,
+        reference_percentile=reference_percentile, contact=contact, poisson=poisson,
     )
 
 

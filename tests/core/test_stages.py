@@ -100,6 +100,8 @@ def test_a_new_fe_section_changes_nothing_the_roll_built(cache):
     ({"belt.loss_factor": 0.2}, {"response"}),
     ({"mechanics.steps": 40}, {"mechanics"}),
     ({"road.poisson": 0.45}, {"contact comparison"}),  # the bedding rolls without it
+    ({"road.stiffness": 2e8}, {"roll", "run", "response", "contact comparison"}),
+    ({"road.contact": "halfspace"}, {"contact", "roll", "run", "response"}),
     ({"analysis.edge_band_fraction": 0.2}, {"roll", "run", "response"}),
     ({"units": "US"}, set()),
 ])

@@ -210,20 +210,22 @@ def test_every_rolled_step_carries_the_load_with_the_halfspace_r():
 
 def test_stage_keys_hold_the_contact_fields_only_for_the_halfspace():
     cache = ResultCache()
+
+    def built(design):  # the builds of each stage that simulating the design adds
+        before = dict(cache.built)
+        simulate(design, cache=cache)
+        return {name: cache.built[name] - before.get(name, 0) for name in ("road", "contact", "roll", "run")}
+
     winkler = COARSE.replace("road.contact", "winkler")
     simulate(winkler, cache=cache)
-    built = cache.stats()["misses"]
-    simulate(winkler.replace("road.poisson", 0.45), cache=cache)  # a new design key, the same stages
-    assert cache.stats()["misses"] == built
-    simulate(COARSE, cache=cache)  # the road is shared; the contact solve and the roll are new
-    after_halfspace = cache.stats()["misses"]
-    assert after_halfspace == built + 2
-    simulate(COARSE.replace({"road.stiffness": 1e9, "road.reference_percentile": 50.0}), cache=cache)
-    assert cache.stats()["misses"] == after_halfspace  # the bedding does not touch the half-space
-    simulate(COARSE.replace("operating.speed", 30.0), cache=cache)
-    assert cache.stats()["misses"] == after_halfspace + 1  # re-timed: no new solve
-    simulate(COARSE.replace("road.poisson", 0.45), cache=cache)
-    assert cache.stats()["misses"] == after_halfspace + 3  # a new solve and a new roll
+    no_builds = {"road": 0, "contact": 0, "roll": 0, "run": 0}
+    assert built(winkler.replace("road.poisson", 0.45)) == no_builds  # a new design key, the same stages
+    # the road is shared; the contact solve and the roll are new
+    assert built(COARSE) == {"road": 0, "contact": 1, "roll": 1, "run": 1}
+    # the bedding does not touch the half-space
+    assert built(COARSE.replace({"road.stiffness": 1e9, "road.reference_percentile": 50.0})) == no_builds
+    assert built(COARSE.replace("operating.speed", 30.0)) == {**no_builds, "run": 1}  # re-timed: no new solve
+    assert built(COARSE.replace("road.poisson", 0.45)) == {"road": 0, "contact": 1, "roll": 1, "run": 1}
 
 
 def test_a_finer_contact_grid_in_a_design_builds_the_road_on_it():
