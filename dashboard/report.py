@@ -23,6 +23,7 @@ import numpy as np
 import panel as pn
 
 from core import spectra
+from core.roundoff import relative_error_relation
 from core.design import ROAD_KINDS, EmbeddedFile
 
 from . import plots
@@ -130,7 +131,7 @@ def validation_notes(simulation):
     k = run.kinematics
     units = simulation.design.units
     items = [
-        f"Equilibrium: max |ΣP·A − F| / F = {run.result.equilibrium_error:.2e} (Eq. 5 holds at every step).",
+        f"Equilibrium: max |ΣP·A − F| / F {relative_error_relation(run.result.equilibrium_error)} (Eq. 5 holds at every step).",
         f"Tread natural frequency C/(4h) = {run.tread_natural_frequency:.4g} Hz: the excitation is quasi-static "
         f"(the paper's assumption) only below it; Nyquist of the run {k.nyquist:.4g} Hz.",
         f"Time step {k.time_step * 1e6:.4g} µs (dx / V), {k.steps} steps, resolution {k.frequency_resolution:.3g} Hz.",

@@ -25,19 +25,6 @@ def positive(text):
     return value
 
 
-#: A relative error below this is round-off; its digits depend on the CPU and the BLAS, so the text shows the bound.
-ROUND_OFF = 1e-12
-
-
-def relative_error_text(value, bound=ROUND_OFF):
-    """A relative error as the text output shows it: ``"< 1e-12"`` when it is round-off, else its digits.
-
-    >>> relative_error_text(3.4e-16), relative_error_text(2.5e-9)
-    ('< 1e-12', '2.50e-09')
-    """
-    return f"< {bound:g}" if value < bound else f"{value:.2e}"
-
-
 class _Progress:
     """One status line on a terminal, rewritten in place (``\\r``) and cleared by :meth:`close`."""
 

@@ -7,13 +7,13 @@ import numpy as np
 from .. import _checks
 from ..contact.excitation import solve_excitation
 from ..errors import TreadexError
+from ..roundoff import relative_error_text
 from ._common import (
     add_json_option,
     add_units_option,
     emit_json,
     positive,
     read_csv_table,
-    relative_error_text,
     units_of,
 )
 

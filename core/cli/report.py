@@ -2,7 +2,8 @@
 
 import sys
 
-from ._common import DesignHelpFormatter, relative_error_text
+from ..roundoff import relative_error_text
+from ._common import DesignHelpFormatter
 from ._design_args import add_design_options
 from .roll import describe_lines, simulate_args, spectral_lines
 

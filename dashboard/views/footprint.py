@@ -10,6 +10,8 @@ import numpy as np
 import panel as pn
 import param
 
+from core.roundoff import relative_error_relation
+
 from .. import plots
 from .. import units as du
 from ..live_plot import LivePlot, show_together
@@ -129,7 +131,7 @@ class FootprintView(TabView):
         error = run.result.equilibrium_errors(step)[0]  # of the frame shown: one frame, not the run's 65
         return (f"dt = {k.time_step * 1e6:.3g} µs (one element per step), {k.steps} steps, Nyquist "
                 f"{k.nyquist:.4g} Hz, resolution {k.frequency_resolution:.3g} Hz. Equilibrium at step {step}: "
-                f"|ΣP·A − F|/F = {error:.2e}. Row 0 of every map is the leading edge (top).")
+                f"|ΣP·A − F|/F {relative_error_relation(error)}. Row 0 of every map is the leading edge (top).")
 
     def cancel(self):
         """Stop the contact comparison's solve (the session is ending)."""

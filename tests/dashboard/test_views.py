@@ -82,7 +82,8 @@ def test_the_footprint_notes_check_the_equilibrium_of_the_step_shown(state):
     view.step = 25
     setup = state.run.result.setup
     error = abs(state.run.result.frame(25).sum() * setup.area - setup.load) / setup.load
-    assert f"Equilibrium at step 25: |ΣP·A − F|/F = {error:.2e}" in view._notes(state.run, 25)
+    assert error < 1e-12  # round-off: the notes state the bound, whose digits would differ between machines
+    assert "Equilibrium at step 25: |ΣP·A − F|/F < 1e-12" in view._notes(state.run, 25)
 
 
 def test_a_hidden_footprint_tab_draws_its_maps_when_first_shown_and_then_follows():

@@ -178,7 +178,7 @@ def test_extreme_values_exit_2_with_one_line(args, message):
 
 
 def test_a_relative_error_is_shown_as_its_bound_when_it_is_round_off():
-    from core.cli._common import ROUND_OFF, relative_error_text
+    from core.roundoff import ROUND_OFF, relative_error_text
 
     assert relative_error_text(0.0) == relative_error_text(ROUND_OFF * 0.999) == "< 1e-12"
     assert relative_error_text(ROUND_OFF) == "1.00e-12"  # not below the bound: the digits mean something
