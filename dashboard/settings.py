@@ -18,8 +18,6 @@ above it an advanced one; the sidebar shows the two groups separately, each in
 declaration order.
 """
 
-import dataclasses
-
 import param
 
 from core._settings import label_of, si_value, typed_bound
@@ -199,7 +197,8 @@ def _parameter(field, precedence):
         return param.String(default=value or "", **common)
     size = du.factor("SI", spec["quantity"] or "plain")
     scaled = (lambda v: v) if kind is int or size == 1.0 else (lambda v: v / size)
-    bounds = tuple(None if b is None else b if kind is int else typed_bound(b, size) for b in (spec["low"], spec["high"]))
+    bounds = tuple(None if b is None else b if kind is int else typed_bound(b, size)
+                   for b in (spec["low"], spec["high"]))
     extra = dict(bounds=bounds, inclusive_bounds=(not spec["low_open"], not spec["high_open"]))
     if spec["soft"] is not None:
         extra["softbounds"] = tuple(scaled(b) for b in spec["soft"])
@@ -210,7 +209,7 @@ def _parameter(field, precedence):
     return param.Number(default=scaled(value), **extra, **common)
 
 
-def declared_settings(form, doc=""):
+def declared_settings(form, doc="", class_name=None):
     """A :class:`UnitAware` class with one parameter per field that the app shows in ``form`` (see the module).
 
     Basic fields take precedences from 1, advanced ones from :data:`ADVANCED`, in
@@ -225,7 +224,8 @@ def declared_settings(form, doc=""):
         quantity = field.spec["quantity"]
         if field.spec["kind"] is float and quantity not in (None, "plain"):
             quantities[name] = quantity
-    return type(f"Declared{form.title()}Settings", (UnitAware,),
+    class_name = class_name or f"{form.title()}Settings"  # the widgets' CSS classes (w-footprint-length) come from it
+    return type(class_name, (UnitAware,),
                 {"__doc__": doc, "_quantities": quantities, "_paths": paths, "_fields": dict(paths), **params})
 
 
@@ -234,7 +234,7 @@ def before(settings_class, name):
     return settings_class.param[name].precedence - 0.001
 
 
-_Tread = declared_settings("tread")
+_Tread = declared_settings("tread", class_name="DeclaredTreadSettings")
 
 
 class TreadSettings(_Tread):
@@ -309,9 +309,10 @@ class TreadSettings(_Tread):
         return settings
 
 
-FootprintSettings = declared_settings("footprint", "Global pressure distribution G: parametric shape or a measured map.")
+FootprintSettings = declared_settings("footprint",
+                                      "Global pressure distribution G: parametric shape or a measured map.")
 
-_Road = declared_settings("road")
+_Road = declared_settings("road", class_name="DeclaredRoadSettings")
 
 
 class RoadSettings(_Road):
@@ -341,7 +342,7 @@ class RoadSettings(_Road):
                     | {"auto_contact_grid": cell is None} | ({} if cell is None else {"contact_element_size": cell}))
 
 
-_Operating = declared_settings("operating")
+_Operating = declared_settings("operating", class_name="DeclaredOperatingSettings")
 
 
 class OperatingSettings(_Operating):
@@ -363,11 +364,11 @@ class OperatingSettings(_Operating):
             self.set_si({"revolutions": shown})
 
 
-MechanicsSettings = declared_settings("mechanics", "Plane-strain FE tread section (issue 7): geometry, compound and the "
-                                                   "solver's sampling.")
+MechanicsSettings = declared_settings("mechanics", "Plane-strain FE tread section (issue 7): geometry, compound "
+                                                   "and the solver's sampling.")
 DynamicsSettings = declared_settings("dynamics", "Inputs of the Eq. 1-3 calculator and the quarter-wave rod.")
 
-_Belt = declared_settings("belt")
+_Belt = declared_settings("belt", class_name="DeclaredBeltSettings")
 
 
 class BeltSettings(_Belt):

@@ -122,3 +122,13 @@ def test_a_value_beyond_the_sliders_bounds_is_shown_all_the_same():
     road = RoadSettings()
     road.show(Design().replace("road.seed", 2**40))
     assert road.seed == 2**40 and road.param.seed.bounds[1] >= 2**40
+
+
+def test_the_generated_forms_keep_the_widgets_css_classes():
+    """Browser tests and the page's styles find a widget by ``w-<form>-<name>``: generated classes keep the name."""
+    from dashboard import settings
+    from dashboard.forms import widget_class
+
+    for form in ("tread", "footprint", "road", "operating", "mechanics", "dynamics", "belt"):
+        cls = getattr(settings, f"{form.title()}Settings")
+        assert widget_class(cls(), "x") == f"w-{form}-x"
