@@ -259,7 +259,10 @@ class Section:
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
             if complete:
-                out[f.name] = value.to_dict(embed, complete=True) if isinstance(value, Section) else encode(value, embed)
+                if isinstance(value, Section):
+                    out[f.name] = value.to_dict(embed, complete=True)
+                else:
+                    out[f.name] = encode(value, embed)
                 continue
             base = getattr(default, f.name)
             if value == base:

@@ -416,7 +416,8 @@ def belt_from_args(args, design):
     """``design`` with the belt options given applied (each checked as typed); unchanged without belt options."""
     from ..design import BeltDesign
 
-    changes = {f"belt.{name}": value for name, value in _given(args, declared_options("belt"), "belt-", BeltDesign).items()}
+    given = _given(args, declared_options("belt"), "belt-", BeltDesign)
+    changes = {f"belt.{name}": value for name, value in given.items()}
     if getattr(args, "belt", None) is not None:
         changes["belt.model"] = args.belt
     return design.replace(changes) if changes else design

@@ -87,8 +87,10 @@ def run(args):
     out = sys.stdout
     out.write(f"G ({report['model']}) on {fp.shape[0]} x {fp.shape[1]} elements of "
               f"{report['element_mm']:g} x {report['element_width_mm']:g} mm (row 0 = leading edge)\n")
-    out.write(f"contact area     {report['contact_area_mm2']:.6g} mm²  ({report['contact_elements']} contact elements)\n")
-    out.write(f"centre of press. x = {report['cop_x_mm']:+.4f} mm ({100 * report['cop_shift']:+.3f} % of L, + = ahead), "
+    out.write(f"contact area     {report['contact_area_mm2']:.6g} mm²  "
+              f"({report['contact_elements']} contact elements)\n")
+    out.write(f"centre of press. x = {report['cop_x_mm']:+.4f} mm "
+              f"({100 * report['cop_shift']:+.3f} % of L, + = ahead), "
               f"y = {report['cop_y_mm']:+.4f} mm\n")
     out.write(f"G                mean {report['g_mean']:.6f} over contact, max {report['g_max']:.4f}\n")
     if args.preview:

@@ -154,7 +154,8 @@ def run_analyse(args):
         return 0
     out = sys.stdout
     out.write(f"sequence         {result.sequence}\n")
-    out.write(f"n_pitches        {result.n_pitches}   counts {_words(result.counts)}   ratios {_words(result.ratios)}\n")
+    out.write(f"n_pitches        {result.n_pitches}   counts {_words(result.counts)}   "
+              f"ratios {_words(result.ratios)}\n")
     out.write(f"tonal peak       {result.tonal_peak:.4f} at order {result.tonal_peak_order} "
               f"(orders {result.orders[0]}..{result.orders[1]}; a constant pitch gives 1 at order N)\n")
     if result.modulation.size:
@@ -162,7 +163,8 @@ def run_analyse(args):
     out.write(f"runs             longest {result.max_run}, shortest {result.min_run}\n")
     out.write(f"neighbours       {_words(result.neighbours)}\n")
     top = sorted(range(result.amplitudes.size), key=lambda i: -result.amplitudes[i])[:5]
-    out.write("largest orders   " + ", ".join(f"{result.orders[0] + i}: {result.amplitudes[i]:.3f}" for i in top) + "\n")
+    largest = ", ".join(f"{result.orders[0] + i}: {result.amplitudes[i]:.3f}" for i in top)
+    out.write("largest orders   " + largest + "\n")
     return 0
 
 

@@ -12,8 +12,6 @@ import sys
 import time
 import warnings
 
-import numpy as np
-
 from ..errors import TreadexError
 from ..units import MILLIMETRE
 from ._common import DesignHelpFormatter, add_json_option, emit_json, positive, tty_progress

@@ -57,7 +57,8 @@ def register(subparsers):
     engine.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, e.g. tcp://host:8786")
     out = parser.add_argument_group("output")
     out.add_argument("--out", metavar="sweep.nc|sweep.zarr", help="write the dataset: .nc (NetCDF) or .zarr")
-    out.add_argument("--resume", action="store_true", help="continue the sweep in --out: run only its unfinished points")
+    out.add_argument("--resume", action="store_true",
+                     help="continue the sweep in --out: run only its unfinished points")
     out.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     add_json_option(out)
     parser.set_defaults(run=run)

@@ -34,7 +34,8 @@ def register(subparsers):
     )
     add_tread_options(parser)
     parser.add_argument("--list", action="store_true", help="list the library patterns and exit")
-    parser.add_argument("--save-annotations", metavar="A.json", help="write every region as an editable annotation file")
+    parser.add_argument("--save-annotations", metavar="A.json",
+                        help="write every region as an editable annotation file")
     parser.add_argument("--out", metavar="tread.npz", help="write the TreadPattern (.npz, no pickles)")
     parser.add_argument("--preview", metavar="tread.png", help="write T on the element grid as a PNG")
     add_json_option(parser)

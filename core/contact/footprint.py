@@ -18,8 +18,9 @@ Each element's G is the area average of the continuous pressure
 p = f(ξ)(1 + βξ)w(η) over the element: exact in x (the leading and trailing
 edges cut the element at their exact positions, and an 8-point Gauss-Legendre
 rule integrates the smooth profile between them) and a 16-point midpoint rule
-across the element width (sub-strips clipped exactly to the contact width). The contact fraction of an element is the share of
-its area inside the outline, computed the same way. Elements with a contact
+across the element width (sub-strips clipped exactly to the contact width).
+The contact fraction of an element is the share of its area inside the
+outline, computed the same way. Elements with a contact
 fraction > 0 are the contact elements; G is scaled so that their mean is
 exactly 1, and G = 0 outside.
 

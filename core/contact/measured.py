@@ -21,8 +21,8 @@ import numpy as np
 from .. import _checks
 from ..budget import FOOTPRINT_BYTES_PER_ELEMENT
 from ..errors import TreadexError
-from .footprint import Footprint, normalise
 from ..grid import centred_offset, resample
+from .footprint import Footprint, normalise
 
 _IMAGE_SUFFIXES = (".png", ".tif", ".tiff", ".jpg", ".jpeg", ".bmp", ".gif")
 

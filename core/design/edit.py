@@ -142,10 +142,12 @@ def field_at(path):
     --------
     >>> field_at("road.mpd").spec["unit"]
     'm'
-    >>> field_at("road.colour")
+    >>> field_at("road.colour")  # doctest: +NORMALIZE_WHITESPACE
     Traceback (most recent call last):
     ...
-    core.errors.TreadexError: road.colour: unknown setting of road; valid: kind, mpd, seed, wavelength, amplitude, direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit, stiffness, reference_percentile, contact, poisson, contact_element_size
+    core.errors.TreadexError: road.colour: unknown setting of road; valid: kind, mpd, seed, wavelength, amplitude,
+    direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit, stiffness,
+    reference_percentile, contact, poisson, contact_element_size
     """
     fields = {f.path: f for f in design_fields()}
     if path in fields:

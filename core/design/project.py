@@ -200,10 +200,12 @@ class Design:
         --------
         >>> Design().replace({"operating.load": 4500, "road.kind": "smooth"}).operating.load
         4500.0
-        >>> Design().replace("road.colour", 1)
+        >>> Design().replace("road.colour", 1)  # doctest: +NORMALIZE_WHITESPACE
         Traceback (most recent call last):
         ...
-        core.errors.TreadexError: road.colour: unknown setting; valid: kind, mpd, seed, wavelength, amplitude, direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit, stiffness, reference_percentile, contact, poisson, contact_element_size
+        core.errors.TreadexError: road.colour: unknown setting; valid: kind, mpd, seed, wavelength, amplitude,
+        direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit,
+        stiffness, reference_percentile, contact, poisson, contact_element_size
         """
         from .edit import replace
 

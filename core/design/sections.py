@@ -84,7 +84,8 @@ class TreadDesign(Section):
     image: EmbeddedFile = setting(None, kind="file", optional=True, doc="An uploaded tread image's bytes.")
     saved: EmbeddedFile = setting(None, kind="file", optional=True,
                                   doc="A saved TreadPattern (.npz from `treadex tread --out`): T and IT as they are.")
-    width: float = setting(None, "m", low=MIN_IMAGE_WIDTH, high=MAX_IMAGE_WIDTH, optional=True, soft=(50 * _MM, 400 * _MM),
+    width: float = setting(None, "m", low=MIN_IMAGE_WIDTH, high=MAX_IMAGE_WIDTH, optional=True,
+                           soft=(50 * _MM, 400 * _MM),
                            step=1 * _MM, label="Image width", cli="width-mm", app="basic", shown=0.16,
                            doc="Lateral width of the image (default: the pattern's).")
     length: float = setting(None, "m", low=MIN_IMAGE_LENGTH, high=MAX_IMAGE_LENGTH, optional=True,
@@ -153,7 +154,8 @@ class TreadDesign(Section):
 
             names = list_patterns()
             if self.pattern not in names:
-                raise TreadexError(f"tread.pattern: unknown library pattern {self.pattern!r}; valid: {', '.join(names)}")
+                raise TreadexError(f"tread.pattern: unknown library pattern {self.pattern!r}; "
+                                   f"valid: {', '.join(names)}")
         if self.tire_size is not None and self.circumference is not None:
             raise TreadexError("tread: give the tire size or the circumference, not both")
         if self.resolution is not None and (self.width is not None or self.length is not None):
@@ -290,7 +292,8 @@ class FootprintDesign(Section):
                                     doc="Shoulder-to-centre contact length (1 rectangle, < 1 rounded, 0 ellipse, "
                                         "> 1 butterfly).")
     shape_exponent: float = setting(2.0, low=1.0, high=50.0, soft=(1.0, 10.0), step=0.5, cli="shape-exponent",
-                                    app="advanced", doc="Outline (Lamé) exponent m: 2 elliptic edges, large square corners.")
+                                    app="advanced",
+                                    doc="Outline (Lamé) exponent m: 2 elliptic edges, large square corners.")
     profile: str = setting("parabolic", kind=str, choices=LONGITUDINAL_PROFILES, label="Longitudinal profile",
                            cli="profile", app="basic", doc="Longitudinal family of G.")
     exponent: float = setting(2.0, low=0.1, high=50.0, soft=(0.5, 10.0), step=0.1, cli="exponent", app="basic",
@@ -498,7 +501,7 @@ _BELT = Belt()  # the belt's default parameters (core.response.belt): one place 
 
 @dataclass(frozen=True)
 class BeltDesign(Section):
-    """The treadless tire's belt (Kropp's tensioned orthotropic plate on a foundation, or the ring) and its outputs (SI).
+    """The treadless tire's belt (Kropp's tensioned orthotropic plate on a foundation, or a ring) and its outputs (SI).
 
     The radius and the width left ``None`` are the tread band's: circumference / 2π and
     the tread width. The default parameters are chosen (not published): see docs/response.md.
@@ -545,7 +548,8 @@ class BeltDesign(Section):
                                               doc="Reference frequency f_ref of the loss law.")
     upper_frequency: float = setting(2000.0, "Hz", low=20.0, high=20e3, soft=(200.0, 5000.0),
                                      label="Response upper frequency", cli="fmax", app="advanced",
-                                     doc="Upper frequency of the response's outputs (the top 1/3-octave band's centre).")
+                                     doc="Upper frequency of the response's outputs "
+                                         "(the top 1/3-octave band's centre).")
     mode_cutoff: float = setting(4000.0, "Hz", low=20.0, high=1e5, soft=(500.0, 10000.0),
                                  label="Mode cutoff", cli="mode-cutoff", app="advanced",
                                  doc="Modes with a natural frequency up to this are summed (at least the upper "
@@ -573,7 +577,8 @@ class BeltDesign(Section):
                                f"({self.upper_frequency:g} Hz), got {self.mode_cutoff!r} Hz")
 
     def parameters(self, circumference, tread_width):
-        """The :class:`~core.response.belt.Belt` of this design on a tread band of ``circumference`` and ``tread_width`` [m]."""
+        """The :class:`~core.response.belt.Belt` of this design on a tread band of ``circumference`` and
+        ``tread_width`` [m]."""
         return Belt(model=self.model, radius=self.radius if self.radius is not None else circumference / (2 * math.pi),
                     width=self.width if self.width is not None else tread_width, mass_per_area=self.mass_per_area,
                     bending_x=self.bending_x, bending_y=self.bending_y, bending_xy=self.bending_xy,

@@ -27,11 +27,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import plane_strain as fe
-from ..budget import FE_BYTES_PER_STEP, check_memory
 from .._checks import positive_scalar
+from ..budget import FE_BYTES_PER_STEP, check_memory
 from ..errors import TreadexError
 from ..paper import UPPER_FREQUENCY
+from . import plane_strain as fe
 from .dynamics import (
     frequency_resolution,
     rod_natural_frequencies,

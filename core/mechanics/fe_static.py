@@ -20,11 +20,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import plane_strain as fe
 from .._checks import positive_scalar
 from ..errors import TreadexError
-from .section import TreadSection, mesh_block_on_base, mesh_rib_cell
 from ..units import INCH
+from . import plane_strain as fe
+from .section import TreadSection, mesh_block_on_base, mesh_rib_cell
 
 #: Default element size of static analyses: 0.01 in (0.254 mm) [m]; the rib
 #: factor changes < 2 % on halving it (tests/core/mechanics/test_fe_static.py); the

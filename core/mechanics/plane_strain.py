@@ -115,7 +115,7 @@ def piecewise_quadratic(x_nodes, values, x):
 
 def integrate_piecewise_quadratic(x_nodes, values, start, stop):
     """∫ of the trace from ``start`` to ``stop`` (both mesh vertices), by Simpson's rule."""
-    x0, x1, x2 = x_nodes[0:-1:2], x_nodes[1::2], x_nodes[2::2]
+    x0, x2 = x_nodes[0:-1:2], x_nodes[2::2]
     inside = (x0 >= start - 1e-12) & (x2 <= stop + 1e-12)
     y0, y1, y2 = values[0:-1:2], values[1::2], values[2::2]
     return float(np.sum(((x2 - x0) * (y0 + 4 * y1 + y2) / 6)[inside]))

@@ -22,9 +22,9 @@ import numpy as np
 
 from .._checks import as_finite_array
 from ..errors import TreadexError
+from ..units import INCH
 from .fe_static import STATIC_ELEMENT_SIZE, rib_analysis
 from .section import TreadSection
-from ..units import INCH
 
 #: Rib ratios computed by FE (the rows 0 and 1 are added by convention) [-].
 DEFAULT_RATIOS = (0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875)

@@ -22,13 +22,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._checks import positive_scalar
 from .. import paper
+from .._checks import positive_scalar
 from .._settings import Section, setting
 from ..budget import FE_BYTES_PER_VERTEX, check_memory
 from ..errors import TreadexError, TreadexWarning, describe
 from .dynamics import ELEMENTS_PER_WAVELENGTH, wave_speed_from_density, wavelength
-
 
 
 class TreadMeshWarning(TreadexWarning):
@@ -42,7 +41,8 @@ PLAUSIBLE = {"tread_height": (1e-6, 1.0), "block_width": (1e-6, 1.0), "groove_sp
 
 
 def plausible(name, value, unit):
-    """``value`` as a float within :data:`PLAUSIBLE` ``[name]``, else TreadexError naming it, the range and the value."""
+    """``value`` as a float within :data:`PLAUSIBLE` ``[name]``, else TreadexError naming it, the range and the
+    value."""
     value = positive_scalar(name, value, unit)
     low, high = PLAUSIBLE[name]
     if not low <= value <= high:

@@ -18,8 +18,8 @@ def lateral_integrals(modes):
     b = modes.belt.width
     if modes.belt.model == "ring":
         return np.array([b])
-    l = modes.lateral_orders
-    return np.where(l % 2 == 1, 2 * b / (l * math.pi), 0.0)
+    orders = modes.lateral_orders
+    return np.where(orders % 2 == 1, 2 * b / (orders * math.pi), 0.0)
 
 
 def spindle_forces(modes, displacement, frequency):

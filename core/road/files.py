@@ -100,7 +100,8 @@ def _read_npy(path, unit):
         values = np.load(path, allow_pickle=False)
     except ValueError as exc:
         if "allow_pickle" in str(exc):
-            raise TreadexError(f"{path}: .npy holds Python objects; only numeric arrays are read (no pickles)") from None
+            raise TreadexError(f"{path}: .npy holds Python objects; "
+                               "only numeric arrays are read (no pickles)") from None
         raise TreadexError(f"{path}: not a readable .npy file: {str(exc).splitlines()[0]}") from None
     if not isinstance(values, np.ndarray) or values.dtype.kind not in "biuf":
         raise TreadexError(f"{path}: .npy must hold numbers, got dtype {getattr(values, 'dtype', type(values))}")
@@ -223,12 +224,14 @@ def road_from_grid(heights, dx, dy, element_size, element_width=None, length=Non
     width = data_width if width is None else _checks.positive_scalar("width", width, "m")
     check_length(data_length, length)
     if width > data_width * (1 + 1e-9):
-        raise TreadexError(f"road: the data is {data_width * 1e3:g} mm wide, narrower than the {width * 1e3:g} mm needed")
+        raise TreadexError(f"road: the data is {data_width * 1e3:g} mm wide, "
+                           f"narrower than the {width * 1e3:g} mm needed")
     _checks.grid_size("road", length / ex, width / ey, ROAD_BYTES_PER_ELEMENT)  # before the resampling allocates
     rows = int(math.floor(length / ex + 1e-9))
     cols = int(math.floor(width / ey + 1e-9))
     if rows < 1 or cols < 1:
-        raise TreadexError(f"road: {length * 1e3:g} x {width * 1e3:g} mm holds no whole {ex * 1e3:g} x {ey * 1e3:g} mm element")
+        raise TreadexError(f"road: {length * 1e3:g} x {width * 1e3:g} mm holds no whole "
+                           f"{ex * 1e3:g} x {ey * 1e3:g} mm element")
     offset = (0.0, 0.5 * (data_width - cols * ey))
     values = resample(heights, dx, dy, ex, ey, (rows, cols), offset)
     record = dict(parameters or {}) | dict(data_dx=dx, data_dy=dy, data_shape=tuple(heights.shape))

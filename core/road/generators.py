@@ -181,10 +181,14 @@ def random_road(
     rows, cols, dx, dy = _grid(length, width, element_size, element_width)
     rolloff_wavelength = _checks.positive_scalar("rolloff_wavelength", rolloff_wavelength, "m")
     nyquist = 2 * max(dx, dy)
-    cutoff = nyquist if cutoff_wavelength is None else _checks.positive_scalar("cutoff_wavelength", cutoff_wavelength, "m")
+    if cutoff_wavelength is None:
+        cutoff = nyquist
+    else:
+        cutoff = _checks.positive_scalar("cutoff_wavelength", cutoff_wavelength, "m")
     if cutoff < nyquist * (1 - 1e-9):
         raise TreadexError(
-            f"cutoff_wavelength: {cutoff * 1e3:g} mm is shorter than the grid resolves (2 elements = {nyquist * 1e3:g} mm)"
+            f"cutoff_wavelength: {cutoff * 1e3:g} mm is shorter than the grid resolves "
+            f"(2 elements = {nyquist * 1e3:g} mm)"
         )
     hurst = float(hurst)
     if not 0 < hurst <= 1:

@@ -13,8 +13,9 @@ under the contact patch: the highest quarter of the road under the patch is
 pressed into the tread. With the paper's compound (E = 520 psi, 0.3 in tread)
 on MPD 0.8 mm surfaces and a 150 x 160 mm patch, R (with IT = 1) carries about
 18 % (random macrotexture) and 11 % (chip seal) of a 4 kN load — measured, see
-docs/contact-and-road.md — the order of the 12 % that R·IT carries in the paper's Table 1. R enters Eq. 7 multiplied by IT, and the
-average pressure follows from Eq. 8 (:func:`core.contact.excitation.solve_excitation`).
+docs/contact-and-road.md — the order of the 12 % that R·IT carries in the paper's
+Table 1. R enters Eq. 7 multiplied by IT, and the average pressure follows from
+Eq. 8 (:func:`core.contact.excitation.solve_excitation`).
 
 Limits: a Winkler bed has no shear coupling between neighbouring elements, so
 R follows the heights element by element; the tread's envelopment (bridging of

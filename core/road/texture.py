@@ -79,7 +79,8 @@ def baseline_segments(heights, dx, baseline=BASELINE):
     baseline = _checks.positive_scalar("baseline", baseline, "m")
     samples = int(round(baseline / dx))
     if samples < 4:
-        raise TreadexError(f"dx: {dx * 1e3:g} mm is too coarse for a {baseline * 1e3:g} mm baseline (need >= 4 samples)")
+        raise TreadexError(f"dx: {dx * 1e3:g} mm is too coarse for a {baseline * 1e3:g} mm baseline "
+                           "(need >= 4 samples)")
     count = heights.shape[0] // samples
     if count == 0:
         raise TreadexError(

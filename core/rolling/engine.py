@@ -217,7 +217,8 @@ def roll(setup, kinematics, previous=None):
     bad = np.flatnonzero(bearing <= 1e-12 * max(1.0, np.abs(bearing).max()))
     if bad.size:
         k = int(bad[0])
-        raise TreadexError(f"step {k} (t = {k * kinematics.time_step:.6g} s): sum(G*T) is 0, no load-bearing tread in the patch")
+        raise TreadexError(f"step {k} (t = {k * kinematics.time_step:.6g} s): sum(G*T) is 0, "
+                           "no load-bearing tread in the patch")
     p_avg = (setup.load / A - texture) / bearing
     negative = np.flatnonzero(p_avg < 0)
     if negative.size:
@@ -231,7 +232,8 @@ def roll(setup, kinematics, previous=None):
     probe_rows = np.array([p[0] for p in setup.probes], int)
     probe_cols = np.array([p[1] for p in setup.probes], int)
     material = material_rows(np.arange(K), n)[:, probe_rows]
-    probe_force = A * (G[probe_rows, probe_cols] * T[material, probe_cols] * p_avg[:, None] + inside[probe_rows, probe_cols] * Q[material, probe_cols])
+    probe_force = A * (G[probe_rows, probe_cols] * T[material, probe_cols] * p_avg[:, None]
+                       + inside[probe_rows, probe_cols] * Q[material, probe_cols])
     return RollingResult(
         setup=setup,
         kinematics=kinematics,

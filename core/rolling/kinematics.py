@@ -118,9 +118,11 @@ def rolling_kinematics(
     speed = positive_scalar("speed", speed, "m/s")
     dx = positive_scalar("element_length", element_length, "m")
     circumference = positive_scalar("circumference", circumference, "m")
-    given = {k: v for k, v in (("revolutions", revolutions), ("distance", distance), ("duration", duration)) if v is not None}
+    lengths = (("revolutions", revolutions), ("distance", distance), ("duration", duration))
+    given = {k: v for k, v in lengths if v is not None}
     if len(given) != 1:
-        raise TreadexError(f"run length: give exactly one of revolutions, distance, duration, got {sorted(given) or 'none'}")
+        raise TreadexError("run length: give exactly one of revolutions, distance, duration, "
+                           f"got {sorted(given) or 'none'}")
     (name, value), = given.items()
     value = positive_scalar(name, value)
     run_distance = {"revolutions": value * circumference, "distance": value, "duration": value * speed}[name]

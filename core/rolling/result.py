@@ -24,7 +24,8 @@ class RollingResult:
     rolling_moment: np.ndarray  #: Σ y·F about the patch centre (t) [N·m]
     zone_force: dict  #: zone name → force history [N]
     probe_force: np.ndarray  #: (probes, K) element force histories [N]
-    tread_sums: np.ndarray = None  #: Σ w·G·T per step for the weights [1, x, y, zones...]; reused when only the road changes
+    #: Σ w·G·T per step for the weights [1, x, y, zones...]; reused when only the road changes
+    tread_sums: np.ndarray = None
 
     @property
     def time(self):
@@ -173,7 +174,8 @@ class RollingResult:
             table.columns = ["time_s", "x_m", "y_m", "force_n"]
             table.to_csv(path, index=False)
         elif suffix == ".npz":
-            np.savez(path, force_n=field.values, time_s=field["time"].values, x_m=field["x"].values, y_m=field["y"].values)
+            np.savez(path, force_n=field.values, time_s=field["time"].values, x_m=field["x"].values,
+                     y_m=field["y"].values)
         else:
             raise TreadexError(f"export path: unknown format {suffix!r} of {path} (use .nc, .csv or .npz)")
         return path

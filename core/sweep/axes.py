@@ -80,7 +80,8 @@ def field_spec(path, design=None):
         spec = fields[part].metadata
         node = getattr(node, part)
     if dataclasses.is_dataclass(node) and not isinstance(node, type):
-        raise TreadexError(f"{path}: is a whole section; sweep one of its fields ({', '.join(f.name for f in dataclasses.fields(node))})")
+        names = ", ".join(f.name for f in dataclasses.fields(node))
+        raise TreadexError(f"{path}: is a whole section; sweep one of its fields ({names})")
     return spec["kind"], spec["unit"]
 
 
@@ -157,8 +158,9 @@ def parse_axis(text, design=None):
 
     Examples
     --------
-    >>> parse_axis("operating.speed_kmh=40:120:3")
-    Axis(name='operating.speed_kmh', path='operating.speed', values=(40.0, 80.0, 120.0), scale=0.2777777777777778, unit='km/h')
+    >>> parse_axis("operating.speed_kmh=40:120:3")  # doctest: +NORMALIZE_WHITESPACE
+    Axis(name='operating.speed_kmh', path='operating.speed', values=(40.0, 80.0, 120.0),
+         scale=0.2777777777777778, unit='km/h')
     """
     if not isinstance(text, str) or "=" not in text:
         raise TreadexError(f"vary: expected PATH=VALUES such as road.seed=1,2,3, got {describe(text)}")
@@ -171,7 +173,8 @@ def make_axis(name, values, design=None):
     path, scale, unit = resolve_path(name, design)
     kind, _ = field_spec(path, design)
     if kind not in (float, int):
-        raise TreadexError(f"{name.strip()}: only numeric fields can be swept (this one is {getattr(kind, '__name__', kind)})")
+        raise TreadexError(f"{name.strip()}: only numeric fields can be swept "
+                           f"(this one is {getattr(kind, '__name__', kind)})")
     where = name.strip()
     if isinstance(values, str):
         parsed = parse_values(values, integer=kind is int, where=where)

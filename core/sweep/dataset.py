@@ -73,7 +73,8 @@ def build_dataset(plan, results, options):
     data = {}
     for name, values in scalars.items():
         unit, description = SCALARS[name]
-        data[name] = (dims, values.reshape(shape), {"units": unit, "description": f"{options['zone']} zone: {description}"})
+        data[name] = (dims, values.reshape(shape),
+                      {"units": unit, "description": f"{options['zone']} zone: {description}"})
     data["status"] = (dims, status.astype(str).reshape(shape),
                       {"units": "1", "description": "'ok', why the point failed, or 'not run'"})
     data["notes"] = (dims, notes.astype(str).reshape(shape),
@@ -203,7 +204,8 @@ def finished_points(dataset, plan, options, path="out"):
         refuse("other metrics")
     for name, coord in (("band_level", "band"), ("amplitude", "frequency")):
         kept = options["centres" if coord == "band" else "frequencies"]
-        if (name in dataset) != (kept is not None) or (kept is not None and not np.allclose(dataset[coord].values, kept)):
+        if ((name in dataset) != (kept is not None)
+                or (kept is not None and not np.allclose(dataset[coord].values, kept))):
             refuse(f"another choice of {name}")
     status = dataset["status"].values.reshape(-1)
     notes = dataset["notes"].values.reshape(-1)

@@ -164,8 +164,10 @@ def explain_infeasible(rules):
 
     Examples
     --------
-    >>> explain_infeasible(PitchRules({"S": 20, "M": 2, "L": 2}, max_run=2, forbid=("SL",)))
-    'S: 20 pitches in runs of at most 2 need at least 10 pitches between the runs that may neighbour S (M), but there are 2'
+    >>> rules = PitchRules({"S": 20, "M": 2, "L": 2}, max_run=2, forbid=("SL",))
+    >>> explain_infeasible(rules)  # doctest: +NORMALIZE_WHITESPACE
+    'S: 20 pitches in runs of at most 2 need at least 10 pitches between the runs that may neighbour S (M),
+    but there are 2'
     """
     n = rules.n_pitches
     forbidden = rules.forbidden_matrix()
@@ -276,7 +278,8 @@ def sequence_count(rules):
 
 
 def all_sequences(rules):
-    """Every sequence of ``rules``' counts that keeps its rules, as rows of size codes (at most :data:`ENUMERATION_LIMIT`).
+    """Every sequence of ``rules``' counts that keeps its rules, as rows of size codes (at most
+    :data:`ENUMERATION_LIMIT`).
 
     Built size by size: the positions of each size among the slots still free,
     for every partial sequence at once.

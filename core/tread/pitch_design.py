@@ -216,7 +216,8 @@ def run_lengths(codes):
 
 
 def neighbour_counts(codes, n_sizes):
-    """How often each ordered pair of sizes is adjacent around the ring, one sequence: an ``(n_sizes, n_sizes)`` table."""
+    """How often each ordered pair of sizes is adjacent around the ring, one sequence: an ``(n_sizes, n_sizes)``
+    table."""
     codes = np.asarray(codes)
     table = np.zeros((n_sizes, n_sizes), dtype=np.int64)
     np.add.at(table, (codes, np.roll(codes, -1)), 1)

@@ -40,8 +40,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import TreadexError
-from .pitch_constraints import (ENUMERATION_LIMIT, PitchRules, all_sequences, explain_infeasible, feasible_start,
-                                satisfied, sequence_count)
+from .pitch_constraints import (
+    ENUMERATION_LIMIT,
+    PitchRules,
+    all_sequences,
+    explain_infeasible,
+    feasible_start,
+    satisfied,
+    sequence_count,
+)
 from .pitch_design import decode, modulation_spectrum, order_spectrum, tonal_orders
 
 #: Moves drawn per tabu iteration (N = 64: 400 reached a lower peak in 8 s than 32-200 or 800).

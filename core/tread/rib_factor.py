@@ -31,7 +31,6 @@ References
    contact forces" (the 0.95 / 0.6 scale factors).
 """
 
-import json
 from pathlib import Path
 
 import numpy as np
