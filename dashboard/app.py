@@ -22,11 +22,30 @@ import panel as pn
 
 from dashboard import plots
 from dashboard.literal import html_text
-from dashboard.sidebar import (AnnotationPanel, FootprintPanel, OperatingPanel, ProjectPanel, RoadPanel, TreadPanel,
-                               collapsed_card)
+from dashboard.sidebar import (
+    AnnotationPanel,
+    FootprintPanel,
+    OperatingPanel,
+    ProjectPanel,
+    RoadPanel,
+    TreadPanel,
+    collapsed_card,
+)
 from dashboard.state import AppState
-from dashboard.views import (DynamicsView, FootprintView, HistoryView, MechanicsView, PitchView, ReportView,
-                             ResponseView, SolvingBar, SpectraView, SweepView, TreadView, status_html)
+from dashboard.views import (
+    DynamicsView,
+    FootprintView,
+    HistoryView,
+    MechanicsView,
+    PitchView,
+    ReportView,
+    ResponseView,
+    SolvingBar,
+    SpectraView,
+    SweepView,
+    TreadView,
+    status_html,
+)
 
 TITLE = "treadex — tread-pattern excitation"
 #: The tabs in order and the view class of each (a view is built when its tab is first shown).

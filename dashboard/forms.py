@@ -18,10 +18,9 @@ from functools import partial
 
 import panel as pn
 import param
-
-from core._settings import range_rule
 from panel.viewable import Viewer
 
+from core._settings import range_rule
 
 #: Shown digits of a number (numbro format: at most 5 decimals); typed values keep every digit.
 DISPLAY_FORMAT = "0[.][00000]"

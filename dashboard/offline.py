@@ -14,7 +14,8 @@ from pathlib import Path
 import panel
 
 _DIST = Path(panel.__file__).resolve().parent / "dist"
-_EXTERNAL_TAG = re.compile(r"""<(?:link|script|img|iframe|source|video|audio)\b[^>]*?\b(?:src|href)\s*=\s*["']?(https?:)?//""",
+_EXTERNAL_TAG = re.compile(r"""<(?:link|script|img|iframe|source|video|audio)\b[^>]*?"""
+                           r"""\b(?:src|href)\s*=\s*["']?(https?:)?//""",
                            re.IGNORECASE)
 _CDN_LINK = re.compile(r"https://cdn\.holoviz\.org/panel/[^/\"'\s]+/dist/([^\"'\s?)\\]+)(\?v=[^\"'\s)\\]*)?")
 

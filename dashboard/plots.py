@@ -82,7 +82,8 @@ def patch_image(array, dx, dy, units, title, clabel, cmap="viridis", clim=None, 
         height = min(height, int(max_width / aspect))
     image = hv.Image(
         np.asarray(array, np.float32), bounds=bounds,  # float32: half the bytes to send, ample for a map
-        kdims=[hv.Dimension("y", label=f"lateral y [{unit}]"), hv.Dimension("x", label=f"x forward [{unit}], {LEADING}")],
+        kdims=[hv.Dimension("y", label=f"lateral y [{unit}]"),
+               hv.Dimension("x", label=f"x forward [{unit}], {LEADING}")],
         vdims=[hv.Dimension("value", label=clabel)],
     )
     opts = dict(cmap=cmap, colorbar=True, title=f"{title} · leading edge ↑", tools=["hover", "tap"],
