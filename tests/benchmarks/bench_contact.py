@@ -155,7 +155,8 @@ def main(argv=None):
     mpd = args.mpd_mm * 1e-3
     report = {"road": args.road, "mpd_mm": args.mpd_mm, "cpus": os.cpu_count(),
               "load_average": list(os.getloadavg())}
-    report["patch"] = [patch_solves(args.road, mpd, cell) for cell in ((0.5e-3,) if args.skip_fine else (0.5e-3, 0.25e-3))]
+    cells = (0.5e-3,) if args.skip_fine else (0.5e-3, 0.25e-3)
+    report["patch"] = [patch_solves(args.road, mpd, cell) for cell in cells]
     report["revolution"] = [revolution(args.road, mpd, contact) for contact in ("winkler", "halfspace")]
     report["per_step"] = per_step_estimate(args.road, mpd, report["revolution"][1]["steps"])
     report["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -168,12 +169,14 @@ def main(argv=None):
         print(f"patch 150 x 160 mm, cells of {p['cell_mm']:g} mm ({p['cells']} under the patch): half-space "
               f"{p['halfspace_s']:.2f} s ({p['iterations']} iterations), Winkler {p['winkler_s'] * 1e3:.2f} ms; "
               f"contact {100 * p['contact_fraction']:.1f} % (Winkler R > 0: {100 * p['winkler_r_positive']:.1f} %), "
-              f"R carries {100 * p['r_share_halfspace']:.1f} % of the load (Winkler {100 * p['r_share_winkler']:.1f} %)")
+              f"R carries {100 * p['r_share_halfspace']:.1f} % of the load "
+              f"(Winkler {100 * p['r_share_winkler']:.1f} %)")
     w, h = report["revolution"]
     print(f"one revolution at 1 mm ({h['steps']} steps, patch {h['patch'][0]} x {h['patch'][1]}, road "
           f"{h['road_rows']} rows): Winkler {w['total_s']:.2f} s, half-space {h['total_s']:.2f} s (solve "
           f"{h['solve_s']:.2f} s in {h['segments']} segments, {h['iterations']} iterations; contact "
-          f"{100 * h['contact_fraction']:.1f} %); equilibrium {w['equilibrium_error']:.1e} / {h['equilibrium_error']:.1e}")
+          f"{100 * h['contact_fraction']:.1f} %); "
+          f"equilibrium {w['equilibrium_error']:.1e} / {h['equilibrium_error']:.1e}")
     print(f"leading-zone force std: Winkler {w['leading_std_n']:.2f} N, half-space {h['leading_std_n']:.2f} N")
     s = report["per_step"]
     print(f"a solve per step instead: {s['patch_solve_s']:.2f} s per patch solve ({s['iterations']} iterations) x "

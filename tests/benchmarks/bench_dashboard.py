@@ -150,7 +150,8 @@ def main(argv=None):
             page.wait_for_timeout(8000)  # let the start-up FE solve finish
             page.locator(".bk-tab").filter(has_text="Spectra").first.click()  # the plot a speed change redraws
             page.wait_for_timeout(2000)
-            speed = [_timed_change(page, "w-operating-speed", 60 + 2 * (i % 10) + (i // 10)) for i in range(args.repeats)]
+            speed = [_timed_change(page, "w-operating-speed", 60 + 2 * (i % 10) + (i // 10))
+                     for i in range(args.repeats)]
             page.locator(".bk-tab").filter(has_text="Footprint").first.click()  # P and R redraw on a new road
             page.wait_for_timeout(2000)
             page.locator(".card-header").filter(has_text="Road").first.click()

@@ -38,7 +38,8 @@ def main():
         0.15, 0.16, 0.5e-3, shoulder_ratio=0.9, cop_shift=0.03))
     figures["random_road_5m_x_200mm_0.5mm_s"], road = best_of(args.repeat, lambda: random_road(5.0, 0.2, 0.5e-3))
     figures["aggregate_road_5m_x_200mm_0.5mm_s"], _ = best_of(args.repeat, lambda: aggregate_road(5.0, 0.2, 0.5e-3))
-    figures["texture_statistics_4M_elements_s"], _ = best_of(args.repeat, lambda: texture_statistics(road.heights, road.dx))
+    figures["texture_statistics_4M_elements_s"], _ = best_of(args.repeat,
+                                                             lambda: texture_statistics(road.heights, road.dx))
     figures["texture_spectrum_4M_elements_s"], _ = best_of(args.repeat, lambda: texture_spectrum(road.heights, road.dx))
     heights = patch_heights(road, *fp.shape, start_row=1000)
     figures["road_pressure_one_patch_s"], _ = best_of(args.repeat, lambda: road_pressure(heights, fp.mask))

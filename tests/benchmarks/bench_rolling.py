@@ -23,12 +23,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
+from rolling_reference import roll_reference  # noqa: E402
+
 from core.contact.footprint import parametric_footprint  # noqa: E402
 from core.road import random_road  # noqa: E402
 from core.rolling import roll  # noqa: E402
-from core.rolling.run import RollingOptions, TreadCompound, simulate_rolling  # noqa: E402
+from core.rolling.run import RollingOptions, simulate_rolling  # noqa: E402
 from core.tread.pattern import TreadPattern  # noqa: E402
-from rolling_reference import roll_reference  # noqa: E402
 
 
 def block_tread(dx, circumference=2.0, width=0.2, pitch=0.03):
@@ -44,8 +45,9 @@ def block_tread(dx, circumference=2.0, width=0.2, pitch=0.03):
         T[:, groove] = 0.0
         T[np.ix_((x % pitch) > 0.012, groove)] = 0.0
         T[np.ix_(((x % pitch) > 0.012) & ((x % pitch) < 0.016), groove)] = 0.95  # tie-bars
+    pitches = int(round(circumference / pitch))
     return TreadPattern(T=T, IT=(T == 1.0).astype(np.int8), dx=dx, dy=dx, name="bench-blocks",
-                        pitch_lengths=(circumference / round(circumference / pitch),) * int(round(circumference / pitch)))
+                        pitch_lengths=(circumference / pitches,) * pitches)
 
 
 def max_relative_difference(fast, ref):

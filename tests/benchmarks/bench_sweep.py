@@ -30,11 +30,11 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from core.cache import RESULTS  # noqa: E402
+from core.cluster import local_cluster  # noqa: E402
 from core.design import Design  # noqa: E402
 from core.simulation import simulate  # noqa: E402
 from core.sweep import run_sweep  # noqa: E402
 from core.sweep.metrics import point_metrics  # noqa: E402
-from core.cluster import local_cluster  # noqa: E402
 from core.sweep.run import sweep_options  # noqa: E402
 
 
@@ -79,7 +79,6 @@ def main():
     args = parser.parse_args()
     warnings.simplefilter("ignore")
     base = Design().replace({"tread.element_size": args.element_mm * 1e-3})
-    axes = [f"road.seed=1:{args.points}:{args.points}"]
     out = {"date": time.strftime("%Y-%m-%d %H:%M"), "machine": f"{os.cpu_count()} cores",
            "element_mm": args.element_mm, "points": args.points}
 

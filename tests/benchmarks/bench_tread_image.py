@@ -1,4 +1,5 @@
-"""A 4096 x 4096 tread image → T, IT and groove regions at 1 mm (targets: 1 s otsu, 2.5 s local/ridge). Not collected by pytest.
+"""A 4096 x 4096 tread image → T, IT and groove regions at 1 mm (targets: 1 s otsu, 2.5 s local/ridge).
+Not collected by pytest.
 
     .venv/bin/python tests/benchmarks/bench_tread_image.py [--json] [--repeat N]
 

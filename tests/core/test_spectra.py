@@ -131,7 +131,8 @@ def test_quasi_static_warning():
         (lambda: spectra.power_spectral_density(np.ones(10), DT, segment_length=20), "segment_length"),
         (lambda: spectra.pitch_frequency(0, 10.0), "pitch_count: must be an integer >= 1, got 0"),
         (lambda: spectra.frequency_to_order([1.0], -2.0), "rotation_frequency: must be > 0"),
-        (lambda: spectra.third_octave_levels(np.ones(64), DT, centres=[1100.0]), "centres: 1100 Hz is not an IEC 61260-1"),
+        (lambda: spectra.third_octave_levels(np.ones(64), DT, centres=[1100.0]),
+         "centres: 1100 Hz is not an IEC 61260-1"),
     ],
 )
 def test_bad_input(call, message):

@@ -1,4 +1,5 @@
-"""Every numeric option of every command, given what a user can type wrong: exit 0 or 2 with one line, never a traceback.
+"""Every numeric option of every command, given what a user can type wrong: exit 0 or 2 with one line, never a
+traceback.
 
 The matrix gives each option the values a probe tries first (NaN, ±inf, 0, −1,
 1e±300, a word); the property test draws any float or short text for any option.

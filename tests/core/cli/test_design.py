@@ -1,4 +1,5 @@
-"""One design from the command line: ``treadex design``, ``--project`` with overrides, bad project files, shared parts."""
+"""One design from the command line: ``treadex design``, ``--project`` with overrides, bad project files, shared
+parts."""
 
 import base64
 import json
@@ -202,7 +203,8 @@ def _edit(section, **values):
 
 BAD_PROJECTS = {
     "deeply nested JSON": ("[" * 100_000 + "]" * 100_000, "nested more than 12 levels deep"),
-    "nested annotations": (dict(_good(), tread=dict(_good().get("tread", {}), annotations=json.loads("[" * 20 + "]" * 20))),
+    "nested annotations": (dict(_good(), tread=dict(_good().get("tread", {}),
+                                                    annotations=json.loads("[" * 20 + "]" * 20))),
                            "nested more than 12 levels deep"),
     "an unknown section": (dict(_good(), colour={}), "unknown section 'colour'"),
     "an unknown setting": (_edit("road", colour=1), "road: unknown setting 'colour'"),
@@ -253,7 +255,8 @@ def test_a_bad_project_fails_cleanly_in_a_real_process(tmp_path):
     path.write_text("[" * 100_000 + "]" * 100_000, encoding="utf-8")
     done = treadex("report", "--project", path, "--out", tmp_path / "r.html")
     assert done.returncode == 2 and "Traceback" not in done.stderr and done.stdout == ""
-    assert done.stderr.strip() == f"treadex report: error: {path}: nested more than 12 levels deep: not a JSON project file"
+    assert done.stderr.strip() == (f"treadex report: error: {path}: nested more than 12 levels deep: "
+                                   "not a JSON project file")
 
 
 # ------------------------------------------------------------------ one part, one meaning

@@ -51,7 +51,8 @@ def test_footprint_defaults_are_the_designs():
     from core.design import FootprintDesign
 
     report = as_json("footprint")  # the design's 140 x 140 mm parabolic patch on 1 mm elements
-    assert (report["rows"], report["cols"]) == (round(FootprintDesign().length * 1e3), round(FootprintDesign().width * 1e3))
+    default = FootprintDesign()
+    assert (report["rows"], report["cols"]) == (round(default.length * 1e3), round(default.width * 1e3))
     assert (report["rows"], report["cols"]) == (140, 140)
     assert report["parameters"]["profile"] == "parabolic" and report["model"] == "parametric"
 
@@ -190,7 +191,8 @@ BAD = [
      "--exponent: must lie in [0.1, 50], got 0"),
     ("footprint", ["--profile", "oval"], "--profile: 'oval' is not one of uniform, parabolic, power, half-sine"),
     ("footprint", ["--kind", "measured"], "--kind measured: needs --map FILE"),
-    ("footprint", ["--kind", "parametric", "--map", "{nan}"], "--map: a pressure map is read only with --kind measured"),
+    ("footprint", ["--kind", "parametric", "--map", "{nan}"],
+     "--map: a pressure map is read only with --kind measured"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--exponent", 3], "used only by --profile power"),
     ("footprint", ["--length-mm", 0.5, "--width-mm", 160], "shorter than one element"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--cop-shift", 0.3], "cop_shift"),
@@ -202,15 +204,19 @@ BAD = [
     ("road", ["--kind", "file", "--file", "{nan}", "--file-dx-mm", 1], "must be finite"),
     ("road", ["--kind", "file", "--file", "{ragged}", "--file-dx-mm", 1], "not a numeric grid"),
     ("road", ["--kind", "file", "--file", "{objects}", "--file-dx-mm", 1], "holds Python objects"),
-    ("road", ["--kind", "file", "--file", "{short}", "--file-dx-mm", 1, "--length-m", 1], "shorter than the 1 m needed"),
+    ("road", ["--kind", "file", "--file", "{short}", "--file-dx-mm", 1, "--length-m", 1],
+     "shorter than the 1 m needed"),
     ("road", ["--kind", "random", "--length-m", 0.12], "shorter than the 0.15 m needed"),
-    ("road", ["--kind", "random", *SMALL_ROAD, "--stiffness", -1], "--stiffness: must lie in [0, 1e+06] N/mm³, got -1 N/mm³"),
+    ("road", ["--kind", "random", *SMALL_ROAD, "--stiffness", -1],
+     "--stiffness: must lie in [0, 1e+06] N/mm³, got -1 N/mm³"),
     ("road", ["--kind", "random", *SMALL_ROAD, "--reference-percentile", 120],
      "--reference-percentile: must lie in [0, 100] %, got 120 %"),
     ("road", ["--kind", "random", *SMALL_ROAD, "--reference-percentile", -5],
      "--reference-percentile: must lie in [0, 100] %, got -5 %"),
-    ("road", ["--kind", "sine", *SMALL_ROAD, "--amplitude-mm", -1], "--amplitude-mm: must lie in [0, 100] mm, got -1 mm"),
-    ("road", ["--kind", "random", *SMALL_ROAD, "--file", "{nan}"], "--file is read only with --kind file (got --kind random)"),
+    ("road", ["--kind", "sine", *SMALL_ROAD, "--amplitude-mm", -1],
+     "--amplitude-mm: must lie in [0, 100] mm, got -1 mm"),
+    ("road", ["--kind", "random", *SMALL_ROAD, "--file", "{nan}"],
+     "--file is read only with --kind file (got --kind random)"),
     ("road", ["--file", "{nan}"], "--file is read only with --kind file (got --kind random)"),
     ("road", ["--kind", "random", *SMALL_ROAD, "--seed", -1], "--seed: must lie in [0, 9.0072e+15], got -1"),
     ("road", ["--kind", "aggregate", *SMALL_ROAD, "--coverage", 1.5], "--coverage: must lie in (0, 0.99], got 1.5"),

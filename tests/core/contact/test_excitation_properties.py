@@ -6,8 +6,8 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from core.contact import excitation as ex
 from core import units
+from core.contact import excitation as ex
 from core.errors import TreadexError
 
 shapes = st.one_of(

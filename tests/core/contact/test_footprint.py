@@ -7,7 +7,6 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from core.errors import TreadexError
 from core.contact.footprint import (
     LATERAL_PROFILES,
     LONGITUDINAL_PROFILES,
@@ -20,6 +19,7 @@ from core.contact.footprint import (
     parametric_footprint,
     trailing_edge,
 )
+from core.errors import TreadexError
 
 L, W, DX = 0.15, 0.16, 0.001
 
@@ -118,7 +118,8 @@ def test_profile_families_closed_forms():
     xi = np.array([-1.5, -1.0, -0.5, 0.0, 0.5, 1.0])
     np.testing.assert_allclose(longitudinal_profile(xi, "uniform"), [0, 1, 1, 1, 1, 1])
     np.testing.assert_allclose(longitudinal_profile(xi, "power", exponent=4), [0, 0, 1 - 0.5**4, 1, 1 - 0.5**4, 0])
-    np.testing.assert_allclose(longitudinal_profile(xi, "half-sine"), [0, 0, np.cos(np.pi / 4), 1, np.cos(np.pi / 4), 0], atol=1e-15)
+    np.testing.assert_allclose(longitudinal_profile(xi, "half-sine"),
+                               [0, 0, np.cos(np.pi / 4), 1, np.cos(np.pi / 4), 0], atol=1e-15)
     np.testing.assert_allclose(longitudinal_profile(xi, "trapezoid", ramp=0.25), [0, 0, 1, 1, 1, 0])
     np.testing.assert_allclose(longitudinal_profile([0.9], "trapezoid", ramp=0.2), [0.5])
     np.testing.assert_allclose(lateral_profile([0.0, 0.5, 1.0], "saddle", 0.4), [0.6, 0.7, 1.0])

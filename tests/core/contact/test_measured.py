@@ -4,9 +4,9 @@ import imageio.v3 as iio
 import numpy as np
 import pytest
 
-from core.errors import TreadexError
 from core.contact.footprint import parametric_footprint
 from core.contact.measured import footprint_from_map, load_measured_footprint
+from core.errors import TreadexError
 
 
 def test_identity_resampling_normalises_to_mean_one():

@@ -2,11 +2,16 @@
 import sys
 from pathlib import Path
 
+import imageio.v3 as iio
 import numpy as np
 
+# The app of commit 20be435 that runs this script has these modules; this tree has no core.project
+# or dashboard.project_io, so ruff would sort them as third-party.
+# isort: off
 from core.project import project_to_json
 from dashboard.project_io import project_of_state
 from dashboard.state import AppState
+# isort: on
 
 out = Path(sys.argv[1])
 
@@ -39,11 +44,11 @@ with state.hold():
 save(state, "v1-sine")
 
 # 3. an uploaded image with an annotation, a measured footprint (CSV) and a road file (.npy), US units
-import imageio.v3 as iio
 image = np.full((120, 160), 255, np.uint8)
 image[:, 40:48] = 0          # a circumferential groove
 image[20:28, 90:150] = 0     # a lateral slot
-buf = __import__("io").BytesIO(); iio.imwrite(buf, image, extension=".png")
+buf = __import__("io").BytesIO()
+iio.imwrite(buf, image, extension=".png")
 state = AppState(compute=False)
 state.upload_tread_image("scan.png", buf.getvalue())
 with state.hold():
@@ -61,7 +66,8 @@ csv = "\n".join(",".join(f"{v:.6f}" for v in row) for row in grid).encode()
 state.upload_footprint_map("film.csv", csv)
 rng = np.random.default_rng(3)
 heights = rng.normal(0, 0.3, (340, 34)).astype(np.float32)
-npy = __import__("io").BytesIO(); np.save(npy, heights)
+npy = __import__("io").BytesIO()
+np.save(npy, heights)
 state.road.file_spacing = 4.0
 state.upload_road_file("chip.npy", npy.getvalue())
 state.operating.units = "US"

@@ -36,8 +36,8 @@ def test_the_kept_modes_are_every_mode_below_the_cutoff():
     expected = {(n, m) for n, m in itertools.product(range(300), range(1, 100))
                 if natural_frequency(BELT, n, m) <= cutoff}
     kept = set()
-    for l, c in zip(*np.nonzero(modes.kept)):
-        kept.add((int(modes.circumferential_orders[c]), int(modes.lateral_orders[l])))
+    for lateral, circumferential in zip(*np.nonzero(modes.kept)):
+        kept.add((int(modes.circumferential_orders[circumferential]), int(modes.lateral_orders[lateral])))
     assert kept == expected
     # each order n > 0 has a cos and a sin shape
     assert modes.count == sum(1 if n == 0 else 2 for n, _ in expected)

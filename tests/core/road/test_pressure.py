@@ -5,8 +5,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from core.errors import TextureOverloadError, TreadexError
 from core.contact.footprint import parametric_footprint
+from core.errors import TextureOverloadError, TreadexError
 from core.road import patch_heights, random_road, sinusoidal_road
 from core.road.pressure import (
     DEFAULT_PERCENTILE,

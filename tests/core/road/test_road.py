@@ -2,14 +2,26 @@
 
 
 import numpy as np
-import pytest
 import pyopencrg
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
 from core.errors import TreadexError
 from core.grid import resample, uniform_overlap_matrix
-from core.road import ExtrudedProfileWarning, RoadSurface, aggregate_road, load_road, macrotexture_spectrum, patch_heights, random_road, read_height_file, save_road_npy, sinusoidal_road, smooth_road
+from core.road import (
+    ExtrudedProfileWarning,
+    RoadSurface,
+    aggregate_road,
+    load_road,
+    macrotexture_spectrum,
+    patch_heights,
+    random_road,
+    read_height_file,
+    save_road_npy,
+    sinusoidal_road,
+    smooth_road,
+)
 from core.road.surface import check_length, required_length
 from core.road.texture import mean_profile_depth
 

@@ -7,12 +7,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.errors import TreadexError, TreadexWarning
 from core.contact.excitation import solve_excitation
-from core.rolling.kinematics import rolling_kinematics
-from core.rolling import RollingInput, roll
-from core.spectra import amplitude_spectrum
 from core.contact.zones import edge_bands, lateral_bands, rib_columns
+from core.errors import TreadexError, TreadexWarning
+from core.rolling import RollingInput, roll
+from core.rolling.kinematics import rolling_kinematics
+from core.spectra import amplitude_spectrum
 from tests.rolling_reference import roll_reference
 
 DX = 1e-3
@@ -87,7 +87,8 @@ def test_equilibrium_at_every_step():
         assert result.frame(k).sum() * DX * DX == pytest.approx(2000.0, rel=1e-9)
     errors = result.equilibrium_errors([0, 57, kin.steps - 1])
     assert errors.shape == (3,) and errors.max() <= 1e-9
-    assert result.equilibrium_errors(57)[0] == pytest.approx(abs(result.frame(57).sum() * DX * DX - 2000) / 2000, abs=1e-15)
+    assert result.equilibrium_errors(57)[0] == pytest.approx(abs(result.frame(57).sum() * DX * DX - 2000) / 2000,
+                                                             abs=1e-15)
     off = dataclasses.replace(result, p_avg=result.p_avg * 1.01)  # a wrong P_avg breaks Eq. 5 by its share of G·T
     assert off.equilibrium_errors([57])[0] > 1e-3 and off.equilibrium_error > 1e-3
     with pytest.raises(TreadexError, match="step"):
@@ -197,9 +198,12 @@ def _kin(**changes):
         (lambda: _kin(speed=-3.0), "speed: must be > 0, got -3.0"),
         (lambda: _kin(revolutions=None, distance=0.005), "shorter than one patch passage"),
         (lambda: _kin(revolutions=1, duration=1.0), "give exactly one of revolutions, distance, duration"),
-        (lambda: roll(_setup(R_road=np.zeros((20, 4))), _kin()), r"road: 20 rows \(0.02 m\) is shorter than the 49 rows"),
-        (lambda: roll(_setup(T_band=np.ones((40, 3)), IT_band=np.ones((40, 3))), _kin()), "T_band: must have 4 columns"),
-        (lambda: roll(_setup(), _kin(element_length=2e-3, circumference=0.08)), "element_length 0.002 m differs from dx 0.001 m"),
+        (lambda: roll(_setup(R_road=np.zeros((20, 4))), _kin()),
+         r"road: 20 rows \(0.02 m\) is shorter than the 49 rows"),
+        (lambda: roll(_setup(T_band=np.ones((40, 3)), IT_band=np.ones((40, 3))), _kin()),
+         "T_band: must have 4 columns"),
+        (lambda: roll(_setup(), _kin(element_length=2e-3, circumference=0.08)),
+         "element_length 0.002 m differs from dx 0.001 m"),
         (lambda: roll(_setup(R_road=np.full((200, 4), 1e9)), _kin()), r"P_avg: is .* < 0 at step 0 \(t = 0 s\)"),
         (lambda: roll(_setup(probes=((10, 0),)), _kin()), r"probe \(10, 0\): outside the patch"),
         (lambda: roll(_setup(zones={"z": np.ones((3, 3), bool)}), _kin()), "zone 'z': mask shape"),
@@ -212,7 +216,8 @@ def test_bad_input(make, message):
 
 
 def test_nyquist_below_band_of_interest_warns():
-    with pytest.warns(TreadexWarning, match="Nyquist frequency 5000 Hz lies below the upper frequency of interest 6000 Hz"):
+    with pytest.warns(TreadexWarning,
+                      match="Nyquist frequency 5000 Hz lies below the upper frequency of interest 6000 Hz"):
         _kin(upper_frequency=6000.0)
 
 
@@ -229,7 +234,9 @@ def test_frames_exports_and_tables(tmp_path):
     T = rng.choice([0.6, 1.0], size=(30, 5))
     kin = rolling_kinematics(10.0, DX, 0.03, 6, revolutions=1, upper_frequency=1.0)
     R = 1e3 * rng.random((kin.road_rows_needed, 5))
-    result = roll(RollingInput(G, T, (T == 1).astype(float), R, 50.0, DX, DX, zones=standard_zones(G, 1, 2), probes=((2, 2),)), kin)
+    setup = RollingInput(G, T, (T == 1).astype(float), R, 50.0, DX, DX, zones=standard_zones(G, 1, 2),
+                         probes=((2, 2),))
+    result = roll(setup, kin)
     table = result.to_dataframe()
     assert len(table) == kin.steps and "zone_leading_n" in table and "probe_2_2_n" in table
     assert np.allclose(table["total_force_n"], 50.0, rtol=1e-12)
@@ -240,8 +247,8 @@ def test_frames_exports_and_tables(tmp_path):
     np.testing.assert_allclose(field.sum(("x", "y")), 50.0, rtol=1e-12)
     np.testing.assert_allclose(field.isel(time=0).values, result.frame(3) * DX * DX, rtol=1e-15)
     assert field["x"].values[0] > field["x"].values[-1]  # row 0 is the leading edge, x forward
-    import xarray as xr
     import pandas as pd
+    import xarray as xr
 
     result.export_force_field(tmp_path / "f.nc", 3, 8)
     np.testing.assert_allclose(xr.open_dataset(tmp_path / "f.nc", engine="h5netcdf")["force"].values, field.values)

@@ -5,18 +5,19 @@ import warnings
 import numpy as np
 import pytest
 
-from core.errors import TreadexError, TreadexWarning
 from core.contact.footprint import parametric_footprint
-from core.tread.library import list_patterns, load_pattern
+from core.errors import TreadexError, TreadexWarning
 from core.road import aggregate_road, random_road, sinusoidal_road, smooth_road
 from core.rolling.run import RollingOptions, TreadCompound, simulate_rolling
+from core.tread.library import list_patterns, load_pattern
 from core.tread.pattern import TreadPattern
 
 ROADS = {
     "smooth": lambda L, W, dx, dy: smooth_road(L, W, dx, element_width=dy),
     "sine": lambda L, W, dx, dy: sinusoidal_road(L, W, dx, wavelength=0.02, amplitude=0.4e-3, element_width=dy),
     "random": lambda L, W, dx, dy: random_road(L, W, dx, mpd=0.8e-3, seed=3, element_width=dy),
-    "aggregate": lambda L, W, dx, dy: aggregate_road(L, W, dx, stone_size=0.01, coverage=0.7, mpd=1.0e-3, seed=3, element_width=dy),
+    "aggregate": lambda L, W, dx, dy: aggregate_road(L, W, dx, stone_size=0.01, coverage=0.7, mpd=1.0e-3, seed=3,
+                                                     element_width=dy),
 }
 
 
@@ -83,7 +84,8 @@ def test_texture_adds_excitation_over_the_smooth_road():
                              4000.0, 20.0, options=RollingOptions(upper_frequency=100))
     assert np.std(rough.result.p_avg) > np.std(smooth.result.p_avg)
     assert np.std(rough.result.zone_force["leading"]) > np.std(smooth.result.zone_force["leading"])
-    assert rough.reference_height > 0 and rough.stiffness == pytest.approx(TreadCompound().modulus / TreadCompound().depth)
+    compound = TreadCompound()
+    assert rough.reference_height > 0 and rough.stiffness == pytest.approx(compound.modulus / compound.depth)
 
 
 def test_compound_natural_frequency_is_the_paper_rod():
@@ -110,7 +112,8 @@ def test_user_masks_and_probes():
                            options=RollingOptions(masks={"left_half": mask}, probes=((50, 50),), upper_frequency=100))
     halves = run.result.zone_force["left_half"]
     assert np.all(halves > 0) and np.all(halves < 3000.0)
-    np.testing.assert_allclose(run.result.probe_force[0], [run.result.frame(k)[50, 50] * 1e-6 for k in range(run.kinematics.steps)], rtol=1e-9)
+    np.testing.assert_allclose(run.result.probe_force[0],
+                               [run.result.frame(k)[50, 50] * 1e-6 for k in range(run.kinematics.steps)], rtol=1e-9)
 
 
 @pytest.mark.parametrize(
@@ -139,7 +142,8 @@ def test_bad_input(change, message):
 def test_centre_of_pressure_follows_the_footprint_orientation():
     # A slick on a smooth road carries G itself: the rolling CoP is the footprint's, ahead for cop_shift > 0.
     tread = load_pattern("slick", element_size=2e-3)
-    footprint = parametric_footprint(0.14, 0.15, tread.dx, tread.dy, cop_shift=0.03, lateral="crowned", lateral_strength=0.2)
+    footprint = parametric_footprint(0.14, 0.15, tread.dx, tread.dy, cop_shift=0.03, lateral="crowned",
+                                     lateral_strength=0.2)
     road = smooth_road(tread.circumferential_length + 0.2, 0.15, tread.dx, element_width=tread.dy)
     run = simulate_rolling(tread, footprint, road, 4000.0, 20.0, options=RollingOptions(upper_frequency=100))
     np.testing.assert_allclose(run.result.cop_x, footprint.cop_x, rtol=1e-9)

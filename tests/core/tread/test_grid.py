@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from core.errors import TreadexError
+from core.grid import overlap_matrix
 from core.tread.grid import (
     IT_THRESHOLD,
     ROUND_OFF,
@@ -16,7 +17,6 @@ from core.tread.grid import (
     element_count,
     resample_to_elements,
 )
-from core.grid import overlap_matrix
 
 
 def reference_box_average(values, n_rows, n_cols):
@@ -28,7 +28,9 @@ def reference_box_average(values, n_rows, n_cols):
     out = np.empty((n_rows, n_cols))
     for i in range(n_rows):
         for j in range(n_cols):
-            block = fine[int(round(r_edges[i])) : int(round(r_edges[i + 1])), int(round(c_edges[j])) : int(round(c_edges[j + 1]))]
+            rows_ij = slice(int(round(r_edges[i])), int(round(r_edges[i + 1])))
+            cols_ij = slice(int(round(c_edges[j])), int(round(c_edges[j + 1])))
+            block = fine[rows_ij, cols_ij]
             out[i, j] = block.mean()
     return out
 
@@ -115,5 +117,6 @@ class TestResample:
             resample_to_elements(np.ones((10, 10)), np.ones((10, 10), bool), (1e-3, 1e-3), element_size=0.011)
 
     def test_separate_sizes_along_and_across(self):
-        T, _, size = resample_to_elements(np.ones((8, 8)), np.ones((8, 8), bool), (1e-3, 1e-3), element_size=(2e-3, 4e-3))
+        T, _, size = resample_to_elements(np.ones((8, 8)), np.ones((8, 8), bool), (1e-3, 1e-3),
+                                          element_size=(2e-3, 4e-3))
         assert T.shape == (4, 2) and size == pytest.approx((2e-3, 4e-3))

@@ -6,11 +6,11 @@ import pytest
 import tifffile
 
 from core.errors import TreadexError
-from core.tread.rib_factor import ANCHORED_TABLE, TableRibFactorLaw
 from core.tread.image import image_to_grey
 from core.tread.pattern import TreadPattern
 from core.tread.pipeline import analyse_tread_file, analyse_tread_image, tread_pattern_from_image
 from core.tread.regions import Annotation
+from core.tread.rib_factor import ANCHORED_TABLE, TableRibFactorLaw
 
 
 def ribs_image():
@@ -134,7 +134,8 @@ class TestOrientation:
 
 
 class TestDepthMap:
-    @pytest.mark.parametrize("dtype, full, suffix", [(np.uint8, 255, ".png"), (np.uint16, 65535, ".png"), (np.uint16, 65535, ".tif")])
+    @pytest.mark.parametrize("dtype, full, suffix",
+                             [(np.uint8, 255, ".png"), (np.uint16, 65535, ".png"), (np.uint16, 65535, ".tif")])
     def test_tie_bars_from_heights(self, tmp_path, dtype, full, suffix):
         height = np.ones((80, 60))
         height[:, 20:28] = 0.0  # 8-px (4 mm at 0.5 mm) groove
@@ -198,7 +199,8 @@ class TestBadInput:
 
     def test_annotation_outside_image(self):
         with pytest.raises(TreadexError, match="outside the image"):
-            analyse_tread_image(image_to_grey(ribs_image()), width=40e-3, annotations=[Annotation((55.0e-3, 5.0e-3), 0.5)])
+            analyse_tread_image(image_to_grey(ribs_image()), width=40e-3,
+                                annotations=[Annotation((55.0e-3, 5.0e-3), 0.5)])
 
     def test_circumference_and_tire_size_exclusive(self):
         with pytest.raises(TreadexError, match="not both"):

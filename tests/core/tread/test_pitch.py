@@ -27,7 +27,9 @@ class TestSequence:
     def test_parse(self):
         assert parse_pitch_sequence(" s-m,L l m s ") == "SMLLMS"
 
-    @pytest.mark.parametrize("bad, message", [("SMX", "unknown pitch letter"), ("", "empty"), ("  - ", "empty"), (5, "expected letters")])
+    @pytest.mark.parametrize("bad, message", [
+        ("SMX", "unknown pitch letter"), ("", "empty"), ("  - ", "empty"), (5, "expected letters"),
+    ])
     def test_bad(self, bad, message):
         with pytest.raises(TreadexError, match=message):
             parse_pitch_sequence(bad)
@@ -56,7 +58,11 @@ class TestTireSize:
         assert tire_outer_diameter("205/55R16") == pytest.approx(0.6319)
         assert tire_circumference("205/55R16") == pytest.approx(math.pi * 0.6319)
 
-    @pytest.mark.parametrize("size, diameter_mm", [("P225/45ZR17", 17 * 25.4 + 2 * 0.45 * 225), ("265/70 R 17", 17 * 25.4 + 2 * 0.7 * 265), ("195/65r15", 15 * 25.4 + 2 * 0.65 * 195)])
+    @pytest.mark.parametrize("size, diameter_mm", [
+        ("P225/45ZR17", 17 * 25.4 + 2 * 0.45 * 225),
+        ("265/70 R 17", 17 * 25.4 + 2 * 0.7 * 265),
+        ("195/65r15", 15 * 25.4 + 2 * 0.65 * 195),
+    ])
     def test_variants(self, size, diameter_mm):
         assert tire_outer_diameter(size) * 1e3 == pytest.approx(diameter_mm)
 
@@ -107,7 +113,8 @@ class TestLayout:
     def test_a_pitch_stretched_beyond_range_is_refused(self):
         sources = source_pitches_from(None, "M", 50)  # one 50 mm image pitch at 1 mm pixels
         plan_pitches(sources, 1e-3, "SML", 0.15)  # 40 / 50 / 60 mm: fine
-        with pytest.raises(TreadexError, match=r"pitches: a M pitch of 1 mm stretches the image pitch of 50 mm by 0.02x"):
+        with pytest.raises(TreadexError,
+                           match=r"pitches: a M pitch of 1 mm stretches the image pitch of 50 mm by 0.02x"):
             plan_pitches(sources, 1e-3, None, 0.001)
         with pytest.raises(TreadexError, match=r"by 2.\d+x, outside \[0.5, 2\]"):
             plan_pitches(sources, 1e-3, "SML", 0.4)

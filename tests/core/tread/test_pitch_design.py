@@ -112,7 +112,8 @@ def test_many_sequences_at_once_give_what_each_gives_alone():
 def test_runs_are_cyclic():
     codes, lengths = run_lengths(encode("SSMMMS", "SML"))
     assert codes.tolist() == [1, 0] and lengths.tolist() == [3, 3]  # the last S joins the first two
-    longest = [int(run_lengths(codes)[1].max()) for codes in ([0, 0, 1, 1, 1, 0], [0, 1, 0, 1, 0, 1], [2, 2, 2, 2, 2, 2])]
+    sequences = ([0, 0, 1, 1, 1, 0], [0, 1, 0, 1, 0, 1], [2, 2, 2, 2, 2, 2])
+    longest = [int(run_lengths(codes)[1].max()) for codes in sequences]
     assert longest == [3, 1, 6]
 
 

@@ -9,8 +9,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core.errors import TreadexError
-from core.tread.pitch_constraints import (PitchRules, all_sequences, explain_infeasible, feasible_start, satisfied,
-                                          sequence_count)
+from core.tread.pitch_constraints import (
+    PitchRules,
+    all_sequences,
+    explain_infeasible,
+    feasible_start,
+    satisfied,
+    sequence_count,
+)
 from core.tread.pitch_design import decode, order_spectrum, tonal_orders
 from core.tread.pitch_search import Objective, optimise, tabu_search
 
@@ -88,10 +94,11 @@ def test_the_issue_example_is_infeasible_and_says_why():
 
 def test_cp_sat_proves_infeasibility_that_counting_does_not_see():
     found = None  # the first small instance with no counting reason but no sequence either
-    for s, m, l, max_run in itertools.product(range(1, 5), range(0, 4), range(0, 4), range(1, 4)):
-        if s + m + l < 2 or max_run > s + m + l:
+    for small, medium, large, max_run in itertools.product(range(1, 5), range(0, 4), range(0, 4), range(1, 4)):
+        total = small + medium + large
+        if total < 2 or max_run > total:
             continue
-        rules = PitchRules({"S": s, "M": m, "L": l}, max_run=max_run, forbid=("ML",))
+        rules = PitchRules({"S": small, "M": medium, "L": large}, max_run=max_run, forbid=("ML",))
         if explain_infeasible(rules) is None and len(all_sequences(rules)) == 0:
             found = rules
             break

@@ -8,7 +8,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core.errors import TreadexError
-from core.tread.rib_factor import PaperRibFactorLaw
 from core.tread.regions import (
     Annotation,
     assign_rib_ratios,
@@ -18,6 +17,7 @@ from core.tread.regions import (
     parse_annotations,
     save_annotations,
 )
+from core.tread.rib_factor import PaperRibFactorLaw
 
 MM = (1e-3, 1e-3)  # 1 mm pixels
 
