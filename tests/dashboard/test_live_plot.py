@@ -72,7 +72,8 @@ def test_a_tap_on_the_figure_reaches_the_callback_in_data_coordinates_after_a_re
     assert taps == [(1.5, -2.0)]
 
 
-@pytest.mark.filterwarnings("ignore:All-NaN slice encountered:RuntimeWarning")  # HoloViews' own range of the fresh render
+# the All-NaN warning is HoloViews' own, from the range of the fresh render
+@pytest.mark.filterwarnings("ignore:All-NaN slice encountered:RuntimeWarning")
 def test_an_all_nan_image_updates_like_a_fresh_render():
     live = LivePlot()
     live.show(_map(RNG.random((6, 5)), "first"))

@@ -1,4 +1,5 @@
-"""Project files: the app saves its design as ``.treadex.json`` and loads one whole or not at all; the CLI reads them."""
+"""Project files: the app saves its design as ``.treadex.json`` and loads one whole or not at all; the CLI reads
+them."""
 
 import json
 import subprocess
@@ -78,7 +79,8 @@ def test_a_version_1_project_of_the_earlier_app_loads():
         (b"{not json", "p.json: not a valid JSON project file"),
         (b'{"format": "other"}', "p.json: not a treadex project"),
         (b'{"format": "treadex-project", "version": 99}', "p.json: unsupported project version 99"),
-        (b'{"format": "treadex-project", "version": 2, "road": {"seed": -1}}', "p.json: road.seed: must lie in [0, 9.0072e+15], got -1"),
+        (b'{"format": "treadex-project", "version": 2, "road": {"seed": -1}}',
+         "p.json: road.seed: must lie in [0, 9.0072e+15], got -1"),
         (b'{"format": "treadex-project", "version": 2, "road": {"warp": 9}}', "p.json: road: unknown setting 'warp'"),
         (b'{"format": "treadex-project", "version": 1, "annotations": [{"at_mm": [1, 2], "rib_height_ratio": 3}]}',
          "rib_height_ratio: must lie in [0, 1]"),

@@ -70,7 +70,8 @@ def test_the_parameters_come_from_the_design(simulation):
     assert rows["tread"]["pattern"] == ("summer-4rib", "")
     assert rows["tread"]["tire_size"] == ("205/55R16", "")  # the library pattern's, as the run uses it
     assert rows["analysis"]["probes"] == ("(10, 20)", "(row, column)")
-    assert set(rows["road"]) == {"kind", "mpd", "seed", "rolloff", "hurst", "contact", "stiffness", "reference_percentile"}
+    assert set(rows["road"]) == {"kind", "mpd", "seed", "rolloff", "hurst", "contact", "stiffness",
+                                 "reference_percentile"}
     us = design_parameters(simulation.design.replace("units", "US"))
     us_rows = {name: (value, unit) for name, value, unit in us["footprint"]}
     assert us_rows["length"] == (f"{0.14 / 0.0254:.6g}", "in")
@@ -96,7 +97,7 @@ def test_user_text_is_escaped(evil):
     assert panes.count("&lt;script&gt;alert(1)&lt;/script&gt;") == 4
     page = report_html(evil, title=title)
     assert EVIL not in page and "<script>alert" not in page
-    assert f"<title>report of &lt;script&gt;alert(1)&lt;/script&gt;</title>" in page
+    assert "<title>report of &lt;script&gt;alert(1)&lt;/script&gt;</title>" in page
 
 
 def test_a_flat_spectrum_says_why_there_is_no_dominant_line(tmp_path):

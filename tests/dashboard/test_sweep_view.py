@@ -227,7 +227,8 @@ def test_a_belt_response_metric_is_swept_when_chosen(view):
     _sweep(view, "road.seed", "1,2")
     assert "overall_velocity_level" not in view.dataset  # not asked for: no belt computed
     view.metric = "overall_velocity_level"
-    assert view.metric_pane.object.label == "" and "Run the sweep again" in view.metric_pane.object.opts.get().kwargs["title"]
+    plot = view.metric_pane.object
+    assert plot.label == "" and "Run the sweep again" in plot.opts.get().kwargs["title"]
     _sweep(view, "road.seed", "1,2")
     levels = view.dataset["overall_velocity_level"].values
     _, response = respond(view.state.design.replace("road.seed", 2), warn=False)

@@ -53,7 +53,8 @@ def _front_half_csv(path):
 
 
 def _ridged_npy(path, wavelength_mm=20.0, amplitude_mm=2.0):
-    """A 4 m × 0.2 m road in mm (load_road's .npy unit), 1 mm samples: ridges across the road every ``wavelength_mm``."""
+    """A 4 m × 0.2 m road in mm (load_road's .npy unit), 1 mm samples: ridges across the road every
+    ``wavelength_mm``."""
     along = np.arange(4000) * 1.0  # mm, at the default 1 mm file spacing
     profile = amplitude_mm * np.sin(2 * np.pi * along / wavelength_mm)
     buffer = io.BytesIO()
@@ -103,7 +104,8 @@ def test_uploading_a_measured_pressure_map_becomes_the_footprint(app, tmp_path):
     _open_card(app, "Footprint")
     kind = app.page.locator(".w-footprint-kind select")
     expect(kind).to_have_value("parametric", timeout=30_000)
-    app.page.locator(".w-upload-footprint input[type=file]").set_input_files(str(_front_half_csv(tmp_path / "front.csv")))
+    csv = _front_half_csv(tmp_path / "front.csv")
+    app.page.locator(".w-upload-footprint input[type=file]").set_input_files(str(csv))
     app.wait_revision_above(int(before["revision"]))
     expect(kind).to_have_value("measured", timeout=30_000)
     assert app.attr("error") == ""
@@ -207,8 +209,8 @@ def _road_project(path):
     return path
 
 
-#: Per input: (upload widget's class, sidebar card to open or None, extension, bytes that input refuses, a good file's maker
-#: (path -> path), where the name of the file in use is shown).
+#: Per input: (upload widget's class, sidebar card to open or None, extension, bytes that input refuses, a good
+#: file's maker (path -> path), where the name of the file in use is shown).
 MARKUP_UPLOADS = {
     "tread image": ("upload-tread", None, ".png", b"\x89PNG\r\n\x1a\n not an image",
                     lambda path: _png(path), ".w-upload-tread .sized-upload-name"),
