@@ -5,8 +5,8 @@ import sys
 import warnings
 
 from ..errors import TreadexError
-from ..units import NEWTON_PER_CUBIC_MILLIMETRE, unit_system
 from ..roundoff import relative_error_text
+from ..units import NEWTON_PER_CUBIC_MILLIMETRE, unit_system
 from ._common import DesignHelpFormatter, add_json_option, emit_json, tty_progress
 from ._design_args import add_design_options, design_from_args
 
