@@ -180,8 +180,8 @@ def _bad_files(tmp_path):
 
 
 BAD = [
-    ("footprint", ["--length-mm", 0, "--width-mm", 160], "--length-mm: must be > 0"),
-    ("footprint", ["--length-mm", 150, "--width-mm", -1], "--width-mm: must be > 0"),
+    ("footprint", ["--length-mm", 0, "--width-mm", 160], "--length-mm: must lie in [10, 1000] mm, got 0 mm"),
+    ("footprint", ["--length-mm", 150, "--width-mm", -1], "--width-mm: must lie in [10, 1000] mm, got -1 mm"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--element-mm", 0], "--element-mm: must be > 0"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--shoulder-ratio", 3],
      "--shoulder-ratio: must lie in [0, 2], got 3"),
@@ -194,7 +194,7 @@ BAD = [
     ("footprint", ["--kind", "parametric", "--map", "{nan}"],
      "--map: a pressure map is read only with --kind measured"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--exponent", 3], "used only by --profile power"),
-    ("footprint", ["--length-mm", 0.5, "--width-mm", 160], "shorter than one element"),
+    ("footprint", ["--length-mm", 10, "--width-mm", 160, "--element-mm", 12], "shorter than one element"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--cop-shift", 0.3], "cop_shift"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--map", "{nan}"], "must be finite"),
     ("footprint", ["--length-mm", 150, "--width-mm", 160, "--map", "{ragged}"], "not a numeric grid"),
