@@ -23,8 +23,8 @@ import numpy as np
 import panel as pn
 
 from core import spectra
-from core.roundoff import relative_error_relation
 from core.design import ROAD_KINDS, EmbeddedFile
+from core.roundoff import relative_error_relation
 
 from . import plots
 from . import units as du
@@ -57,7 +57,8 @@ def _text(value, quantity, units):
         if not value:
             return "none", ""
         if all(hasattr(a, "rib_height_ratio") for a in value):  # annotations: points and ratios
-            shown = [f"({_display(units, 'small_length', a.at[0])[0]:.4g}, {_display(units, 'small_length', a.at[1])[0]:.4g}) → "
+            shown = [f"({_display(units, 'small_length', a.at[0])[0]:.4g}, "
+                     f"{_display(units, 'small_length', a.at[1])[0]:.4g}) → "
                      f"{a.rib_height_ratio:g}" for a in value[:8]]
             more = f" … ({len(value)} in all)" if len(value) > 8 else ""
             return "; ".join(shown) + more, f"at [{_display(units, 'small_length', 0.0)[1]}] → ratio"
@@ -116,7 +117,8 @@ def spectral_lines(simulation):
         pitch = f"No pitch tone: {tone.reason}."
     else:
         pitch = (f"Pitch tone (leading zone): {tone.frequency:.6g} Hz, amplitude "
-                 f"{du.from_si(units, 'force', tone.amplitude):.4g} {force} (pitch frequency {run.pitch_frequency:.6g} Hz).")
+                 f"{du.from_si(units, 'force', tone.amplitude):.4g} {force} "
+                 f"(pitch frequency {run.pitch_frequency:.6g} Hz).")
     if peak.frequency is None:
         dominant = f"No dominant line: {peak.reason}."
     else:
@@ -131,7 +133,8 @@ def validation_notes(simulation):
     k = run.kinematics
     units = simulation.design.units
     items = [
-        f"Equilibrium: max |ΣP·A − F| / F {relative_error_relation(run.result.equilibrium_error)} (Eq. 5 holds at every step).",
+        f"Equilibrium: max |ΣP·A − F| / F {relative_error_relation(run.result.equilibrium_error)} "
+        "(Eq. 5 holds at every step).",
         f"Tread natural frequency C/(4h) = {run.tread_natural_frequency:.4g} Hz: the excitation is quasi-static "
         f"(the paper's assumption) only below it; Nyquist of the run {k.nyquist:.4g} Hz.",
         f"Time step {k.time_step * 1e6:.4g} µs (dx / V), {k.steps} steps, resolution {k.frequency_resolution:.3g} Hz.",
@@ -147,7 +150,8 @@ def texture_note(run, units):
     """How the road heights became R: the Winkler bedding's stiffness and h_ref, or the half-space solve's figures."""
     if run.contact == "halfspace":
         t = run.texture
-        return (f"Texture pressure R from an elastic half-space (E* = {du.from_si(units, 'modulus', t.effective_modulus):.4g} "
+        return ("Texture pressure R from an elastic half-space "
+                f"(E* = {du.from_si(units, 'modulus', t.effective_modulus):.4g} "
                 f"{du.label(units, 'modulus')}, ν = {t.poisson:g}) at the nominal pressure "
                 f"{du.from_si(units, 'pressure', t.nominal_pressure):.4g} {du.label(units, 'pressure')}: "
                 f"{t.contact_fraction:.1%} of the road in contact, {t.iterations} iterations in {t.segments} "

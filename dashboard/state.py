@@ -322,7 +322,7 @@ class AppState(param.Parameterized):
 
     # ------------------------------------------------------------------ the baseline (issue 16)
     def pin_baseline(self):
-        """Pin the design in force as the baseline (A) that the Compare part of the Sweep tab and the report compare with."""
+        """Pin the design in force as the baseline (A) that the Sweep tab's Compare part and the report compare with."""
         self.baseline = self.design
         return True
 

@@ -240,9 +240,9 @@ def render_response_figure():
 
 
 def tread_methods(names=("photo-summer", "print-summer"), methods=("otsu", "local", "ridge")):
-    """{pattern: (analysed grey, {method: TreadImageResult})}: each library image through every method of the one pipeline."""
-    from core.tread.library import analyse_pattern, pattern_options
+    """{pattern: (analysed grey, {method: TreadImageResult})}: each library image through every method."""
     from core.tread.image import decode_tread_image
+    from core.tread.library import analyse_pattern, pattern_options
     from core.tread.pipeline import prepare_image
 
     found = {}
@@ -346,6 +346,7 @@ if __name__ == "__main__":
         print(f"{RESPONSE_FIGURE}: {name}: overall velocity level {response.overall_velocity_level:.1f} dB re 1e-9 "
               f"m/s, radiated-power proxy {response.radiated_power_level:.1f} dB re 1 pW")
     for name, (_, results) in render_tread_methods_figure().items():
-        print(f"{TREAD_METHODS_FIGURE}: {name}: " + ", ".join(f"{m} quality {r.quality:.3f}" for m, r in results.items()))
+        qualities = ", ".join(f"{m} quality {r.quality:.3f}" for m, r in results.items())
+        print(f"{TREAD_METHODS_FIGURE}: {name}: {qualities}")
     print(f"{PITCH_FIGURE}: {result.sequence}: tonal peak {summary['before']['tonal_peak']:.4f} -> "
           f"{summary['after']['tonal_peak']:.4f} ({result.evaluations:,} evaluations, {result.wall_s:.1f} s)")

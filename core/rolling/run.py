@@ -16,16 +16,15 @@ import numpy as np
 from .. import _checks, paper
 from .._settings import Section, setting
 from .._warnings import captured
+from ..contact.zones import edge_bands, lateral_bands, rib_columns
 from ..errors import TextureOverloadError, TreadexError, TreadexWarning
-from .kinematics import RollingKinematics, check_nyquist, rolling_kinematics
-from ..road.halfspace import DEFAULT_POISSON
-from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
-from .engine import RollingInput, roll
-from ..spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
 from ..mechanics.dynamics import rod_natural_frequencies, wave_speed_from_density
 from ..mechanics.section import PLAUSIBLE
-from ..contact.zones import edge_bands, lateral_bands, rib_columns
-
+from ..road.halfspace import DEFAULT_POISSON
+from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
+from ..spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
+from .engine import RollingInput, roll
+from .kinematics import RollingKinematics, check_nyquist, rolling_kinematics
 
 
 @dataclass(frozen=True)
@@ -159,7 +158,7 @@ class RollingRun:
         return SpectralPeak(float(s.frequency[1 + k]), float(values[k]))
 
     def dominant_frequency(self, zone="leading"):
-        """Frequency of the largest non-DC peak of a zone's amplitude spectrum [Hz], or None (see :meth:`dominant_peak`)."""
+        """Frequency of the largest non-DC peak of a zone's amplitude spectrum [Hz], or None (:meth:`dominant_peak`)."""
         return self.dominant_peak(zone).frequency
 
     def pitch_tone(self, zone="leading"):
@@ -179,7 +178,8 @@ class RollingRun:
         k = self.kinematics
         pitch = self.pitch_frequency
         if pitch > k.nyquist:
-            return SpectralPeak(None, 0.0, f"the pitch frequency {pitch:.4g} Hz lies above Nyquist ({k.nyquist:.4g} Hz)")
+            return SpectralPeak(None, 0.0,
+                                f"the pitch frequency {pitch:.4g} Hz lies above Nyquist ({k.nyquist:.4g} Hz)")
         if pitch < k.frequency_resolution:
             return SpectralPeak(None, 0.0, f"the pitch frequency {pitch:.4g} Hz lies below the resolution "
                                            f"{k.frequency_resolution:.4g} Hz of the run")
@@ -374,7 +374,8 @@ def simulate_rolling(
             raise TextureOverloadError(
                 f"{message}; the half-space R (its excess over {texture.nominal_pressure / 1e3:.4g} kPa) carries more "
                 "than the load there: use a smoother road or a larger load") from None
-        raise TextureOverloadError(f"{exc} (k = {k / 1e9:.4g} N/mm³, h_ref percentile {options.reference_percentile:g})") from None
+        raise TextureOverloadError(f"{exc} (k = {k / 1e9:.4g} N/mm³, "
+                                   f"h_ref percentile {options.reference_percentile:g})") from None
     return RollingRun(
         result=result, tread=tread, footprint=footprint, road=road, compound=compound, stiffness=k,
         reference_height=h_ref, lateral_offset=offset, warnings=caught, upper_frequency=options.upper_frequency,

@@ -26,4 +26,5 @@ from .sweep import SweepView
 from .tread import TreadView
 
 __all__ = ["CompareView", "DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "PitchView", "RegionTable",
-           "ReportView", "ResponseView", "SolvingBar", "SpectraView", "SweepView", "TabView", "TreadView", "status_html"]
+           "ReportView", "ResponseView", "SolvingBar", "SpectraView", "SweepView", "TabView", "TreadView",
+           "status_html"]

@@ -30,8 +30,8 @@ class TabView(Viewer):
     #: True if every figure of the tab updates in place (no HoloViews redraw, see live_plot).
     updates_in_place = False
 
-    _followed = ("design", "simulation", "run", "tread_result", "footprint_result", "selected_region", "mechanics_result",
-                 "units", "baseline")
+    _followed = ("design", "simulation", "run", "tread_result", "footprint_result", "selected_region",
+                 "mechanics_result", "units", "baseline")
 
     def _follow(self, state):
         """Take the state's results now, and later whenever they change while the tab shows."""

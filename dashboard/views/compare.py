@@ -23,7 +23,6 @@ from ..literal import html_text
 from ..report import comparison_html
 from .base import TabView
 
-
 #: The tables' look: compact rows, numbers to the right, a long value (a file name) wrapped.
 TABLE_CSS = """
 table { border-collapse: collapse; margin-bottom: 0.5em; }

@@ -136,7 +136,8 @@ class SpectraView(TabView):
                      else f"no leading-zone peak ({peak.reason})")
         return (f"Pitch frequency {run.pitch_frequency:.4g} Hz ({run.tread.pitch_count} pitches × "
                 f"{k.rotation_frequency:.4g} Hz rotation); tread natural frequency C/(4h) "
-                f"{run.tread_natural_frequency:.4g} Hz — the method is quasi-static below it; Nyquist {k.nyquist:.4g} Hz; "
+                f"{run.tread_natural_frequency:.4g} Hz — the method is quasi-static below it; "
+                f"Nyquist {k.nyquist:.4g} Hz; "
                 f"resolution {k.frequency_resolution:.3g} Hz; {peak_text}.")
 
     def __panel__(self):

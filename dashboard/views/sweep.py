@@ -273,7 +273,8 @@ class SweepView(TabView):
             return
         if self.metric not in dataset:  # a belt-response metric the sweep did not compute
             self.metric_pane.object = hv.Curve([], "parameter", "metric").opts(
-                responsive=True, height=380, title=f"Run the sweep again to compute {self.metric} (the belt's response)")
+                responsive=True, height=380,
+                title=f"Run the sweep again to compute {self.metric} (the belt's response)")
         else:
             self.metric_pane.object = metric_plot(dataset, self.metric, self.units)
         speed = speed_axis(dataset)

@@ -202,13 +202,15 @@ class TreadView(TabView):
                   if tread.pattern is not None else f"from file <code>{markdown_text(file.filename)}</code>")
         mm = du.label(units, "small_length")
         length = du.from_si(units, "small_length", pattern.circumferential_length)
-        lengths = du.from_si(units, "small_length", np.asarray(pattern.pitch_lengths or [pattern.circumferential_length]))
+        pitches = np.asarray(pattern.pitch_lengths or [pattern.circumferential_length])
+        lengths = du.from_si(units, "small_length", pitches)
         sequence = markdown_text(pattern.pitch_sequence[:80] + ("…" if len(pattern.pitch_sequence) > 80 else ""))
         return (
             f"**{markdown_text(pattern.name or 'tread')}**, {source}. Land/sea ratio "
             f"**{pattern.contact_ratio:.3f} : {1 - pattern.contact_ratio:.3f}**, mean T {pattern.t_mean:.4f}, "
             f"grid {pattern.shape[0]} × {pattern.shape[1]} elements of "
-            f"{du.from_si(units, 'small_length', pattern.dx):.4g} × {du.from_si(units, 'small_length', pattern.dy):.4g} {mm}; "
+            f"{du.from_si(units, 'small_length', pattern.dx):.4g} × "
+            f"{du.from_si(units, 'small_length', pattern.dy):.4g} {mm}; "
             f"row 0 enters the patch first (top). T is the tread pattern matrix (Eq. 4-7), IT its contact "
             f"(integer) pattern.\n\n"
             f"Segmentation: **{markdown_text(plots.segmentation_title(tread_result))}**"

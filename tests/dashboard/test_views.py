@@ -180,7 +180,8 @@ def test_dynamics_calculator_reproduces_the_papers_example(state):
     text = DynamicsView(state)._table()
     assert "55.867 m/s" in text  # the paper: 2,200 in/s (55.9 m/s)
     for row in ("| Time step t = (L/C)/32 (Eq. 3) | 0.0125 ms |", "| Frequency resolution 1/(N t) | 625 Hz |",
-                "| Nyquist 1/(2t) | 40000 Hz |", "| Spectral lines N/2 | 64 |", "| Rod mode 1: (2n−1)·C/(4h) | 1832.9 Hz |"):
+                "| Nyquist 1/(2t) | 40000 Hz |", "| Spectral lines N/2 | 64 |",
+                "| Rod mode 1: (2n−1)·C/(4h) | 1832.9 Hz |"):
         assert row in text  # the paper: 0.0125 ms, 625 Hz bands, 40 kHz, 64 lines, 1,833 Hz
     state.units = "US"
     assert "in/s" in DynamicsView(state)._table()
