@@ -86,18 +86,12 @@ def field_spec(path, design=None):
 
 
 def resolve_path(name, design=None):
-    """``(path, scale, unit)`` of an axis name: a field's path, or a path with a unit suffix.
+    """``(path, scale, unit)`` of an axis name: :func:`core.design.edit.resolve_path`, an empty name named as ``vary``.
 
     Examples
     --------
-    >>> resolve_path("operating.speed_kmh")
-    ('operating.speed', 0.2777777777777778, 'km/h')
-    >>> resolve_path("road.seed")
-    ('road.seed', 1.0, '')
-    >>> resolve_path("road.seed_mm")
-    Traceback (most recent call last):
-    ...
-    core.errors.TreadexError: road.seed_mm: road.seed is a plain number, not a quantity in m like _mm
+    >>> resolve_path("road.mpd_mm")
+    ('road.mpd', 0.001, 'mm')
     """
     if not isinstance(name, str) or not name.strip():
         raise TreadexError(f"vary: expected a design field path such as road.seed, got {describe(name)}")
