@@ -214,13 +214,6 @@ def add_belt_options(parser):
 
 
 # --------------------------------------------------------------------------- reading the options
-def _spec(cls, field):
-    for f in dataclasses.fields(cls):
-        if f.name == field:
-            return f.metadata
-    raise KeyError(field)
-
-
 def check_in_option_unit(flag, value, spec, scale=1.0, unit=""):
     """Check ``value`` as typed (in the option's unit) against a design field's range; TreadexError naming ``flag``."""
     if not spec:
@@ -236,7 +229,7 @@ def check_in_option_unit(flag, value, spec, scale=1.0, unit=""):
     return check_typed(flag, value, spec, scale, unit)
 
 
-def _given(args, settings, prefix, cls):
+def _given(args, settings, prefix):
     """{field: SI value} of the ``settings`` given on the command line, each checked as typed."""
     changes = {}
     for s in settings:
@@ -244,9 +237,8 @@ def _given(args, settings, prefix, cls):
             value = getattr(args, _dest(prefix, stem), None) if stem else None
             if value is None:
                 continue
-            spec = s.spec if s.spec is not None else _spec(cls, s.field)
-            check_in_option_unit(f"--{prefix}{stem}", value, spec, scale, unit)
-            changes[s.field] = si_value(value, scale, spec)
+            check_in_option_unit(f"--{prefix}{stem}", value, s.spec, scale, unit)
+            changes[s.field] = si_value(value, scale, s.spec)
     return changes
 
 
@@ -275,7 +267,7 @@ def tread_from_args(args, base=None):
     """
     from ..design import TreadDesign
 
-    changes = _given(args, declared_options("tread"), "", TreadDesign)
+    changes = _given(args, declared_options("tread"), "")
     if any(k in changes for k in ("width", "length", "resolution")):
         for key in ("width", "length", "resolution"):  # a new scale replaces the whole old one
             changes.setdefault(key, None)
@@ -337,7 +329,7 @@ def footprint_from_args(args, base=None, prefix=""):
     from ..design import FootprintDesign
 
     base = FootprintDesign() if base is None else base
-    changes = _given(args, declared_options("footprint"), prefix, FootprintDesign)
+    changes = _given(args, declared_options("footprint"), prefix)
     flag = lambda stem: f"--{prefix}{stem}"  # noqa: E731 - the option's name as the user typed it
     map_path = getattr(args, _dest(prefix, "map"))
     if map_path:
@@ -364,9 +356,9 @@ def road_from_args(args, base=None, prefix=""):
 
     base = RoadDesign() if base is None else base
     contact_options = declared_options("contact")
-    contact = _given(args, contact_options, "", RoadDesign)
-    changes = (_given(args, declared_options("road"), prefix, RoadDesign)
-               | _given(args, declared_options("bedding"), "", RoadDesign) | contact)
+    contact = _given(args, contact_options, "")
+    changes = (_given(args, declared_options("road"), prefix)
+               | _given(args, declared_options("bedding"), "") | contact)
     flag = lambda stem: f"--{prefix}{stem}"  # noqa: E731 - the option's name as the user typed it
     if changes.get("contact", base.contact) == "winkler":
         for s in contact_options:
@@ -391,7 +383,7 @@ def compound_from_args(args, base=None):
     from ..rolling.run import TreadCompound
 
     base = TreadCompound() if base is None else base
-    return _replace(base, _given(args, declared_options("compound"), "", TreadCompound))
+    return _replace(base, _given(args, declared_options("compound"), ""))
 
 
 def load_project(path, flag="--project"):
@@ -414,9 +406,7 @@ def load_project(path, flag="--project"):
 
 def belt_from_args(args, design):
     """``design`` with the belt options given applied (each checked as typed); unchanged without belt options."""
-    from ..design import BeltDesign
-
-    given = _given(args, declared_options("belt"), "belt-", BeltDesign)
+    given = _given(args, declared_options("belt"), "belt-")
     changes = {f"belt.{name}": value for name, value in given.items()}
     if getattr(args, "belt", None) is not None:
         changes["belt.model"] = args.belt
@@ -430,7 +420,7 @@ def design_from_args(args):
     given override it. Without ``--project`` the tread source, the load and the speed
     must be given: a tire engineer states the operating point of a run.
     """
-    from ..design import AnalysisDesign, Design, OperatingDesign
+    from ..design import Design, field_at
 
     project = load_project(args.project) if args.project else None
     if project is None:
@@ -447,15 +437,13 @@ def design_from_args(args):
         "road": road_from_args(args, base.road, "road-"),
         "compound": compound_from_args(args, base.compound),
     }
-    changes |= {f"operating.{k}": v for k, v in _given(args, declared_options("operating"), "",
-                                                          OperatingDesign).items()}
-    changes |= {f"analysis.{k}": v for k, v in _given(args, declared_options("analysis"), "",
-                                                         AnalysisDesign).items()}
+    changes |= {f"operating.{k}": v for k, v in _given(args, declared_options("operating"), "").items()}
+    changes |= {f"analysis.{k}": v for k, v in _given(args, declared_options("analysis"), "").items()}
     for flag, value, field in (("--revolutions", args.revolutions, "revolutions"),
                                ("--distance-m", args.distance_m, "distance"),
                                ("--duration-s", args.duration_s, "duration")):
         if value is not None:  # checked as typed, so that a refusal reads in the option's own unit
-            check_in_option_unit(flag, value, _spec(OperatingDesign, field), 1.0, "m" if field == "distance"
+            check_in_option_unit(flag, value, field_at(f"operating.{field}").spec, 1.0, "m" if field == "distance"
                                  else "s" if field == "duration" else "")
     run_length = {"revolutions": args.revolutions, "distance": args.distance_m, "duration": args.duration_s}
     if any(v is not None for v in run_length.values()):

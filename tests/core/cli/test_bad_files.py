@@ -64,10 +64,9 @@ CASES = {
     "a float image with one NaN": (
         "n.tif", ONE_NAN, ["tread", "{file}", "--width-mm", "160"],
         "image: n.tif holds 1 of 4,000 pixels that are not numbers"),
-    "an image a femtometre wide": (
+    "an image a femtometre wide": (  # the declared range refuses it before the pixel size is worked out
         None, None, ["tread", "{image}", "--width-mm", "1e-300"],
-        "width: 1e-303 m over 200 pixels gives a 5e-303 mm pixel; a tread image's pixel must lie between 0.001 "
-        "and 50 mm"),
+        "--width-mm: must lie in [10, 1000] mm, got 1e-300 mm"),
 }
 
 

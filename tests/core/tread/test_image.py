@@ -183,6 +183,12 @@ class TestScale:
         with pytest.raises(TreadexError, match=message):
             pixel_size((10, 10), **kwargs)
 
+    def test_a_scale_past_the_design_range_is_refused_by_the_pixel_check(self):
+        # a script may pass what the design's range refuses: the pixel size is still checked
+        with pytest.raises(TreadexError, match=r"width: 1e-300 m over 200 pixels gives a 5e-30[0-9] mm pixel; a tread "
+                                               r"image's pixel must lie between 0.001 and 50 mm"):
+            pixel_size((20, 200), width=1e-300)
+
 
 class TestDecodeBudget:
     """Every dimension of the decoded array counts, read from the header before decoding."""
