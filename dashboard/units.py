@@ -5,10 +5,9 @@ declarations, the command line and the reports read too: contact pressures of so
 10⁵ Pa read as a few hundred kPa, moduli in MPa and beddings in N/mm³.
 """
 
-from core.units import DISPLAY, display_unit
+from core.units import display_unit
 
 SYSTEMS = ("SI", "US")
-QUANTITIES = tuple(DISPLAY)
 
 
 def label(system, quantity):

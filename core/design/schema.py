@@ -24,7 +24,6 @@ import functools
 
 from .._settings import Section, encode
 from ..units import DISPLAY
-from .edit import DeclaredField
 
 _NUMBER = {"type": "number"}
 #: The record of an embedded input file (:class:`core.embedded.EmbeddedFile`).
@@ -147,8 +146,3 @@ def project_schema():
         "oneOf": [current, legacy],
         "$defs": defs,
     }
-
-
-def declared_field_schema(field: DeclaredField):
-    """The schema of a :class:`~core.design.edit.DeclaredField` (its default as in a new design)."""
-    return field_schema(field.spec, field.value)
