@@ -13,6 +13,7 @@ the app's forms (:mod:`dashboard.settings`) and the JSON Schema
 """
 
 import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -230,6 +231,12 @@ def coerce(where, value, spec):
     raise TypeError(f"unknown setting kind {kind!r}")
 
 
+@functools.cache
+def new_section(cls):
+    """A new section of ``cls`` with every field at its default, made once (sections are immutable)."""
+    return cls()
+
+
 class Section:
     """Checks every field on construction; JSON in and out; dotted replacement."""
 
@@ -254,7 +261,7 @@ class Section:
         what the design changes. ``default`` is the section to compare with (a new one of
         this type); ``complete`` writes every field.
         """
-        default = type(self)() if default is None and not complete else default
+        default = new_section(type(self)) if default is None and not complete else default
         out = {}
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)

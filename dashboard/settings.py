@@ -85,23 +85,15 @@ class UnitAware(param.Parameterized):
             for name, quantity in self._quantities.items():
                 old, new = du.factor(event.old, quantity), du.factor(event.new, quantity)
                 p = self.param[name]
-                spec = field_at(self._fields[name]).spec if name in self._fields else None
-                if spec is not None:  # from the declaration, so that a bound is the same number in both systems
-                    p.bounds = tuple(None if b is None else typed_bound(b, new) for b in (spec["low"], spec["high"]))
-                    if spec["soft"] is not None:
-                        p.softbounds = tuple(b / new for b in spec["soft"])
-                    if spec["step"] is not None:
-                        p.step = spec["step"] / new
-                else:
-                    for attr in ("bounds", "softbounds"):
-                        limits = getattr(p, attr, None)
-                        if limits is not None:
-                            setattr(p, attr, tuple(None if v is None else v * old / new for v in limits))
-                    if getattr(p, "step", None) is not None:
-                        p.step = p.step * old / new
+                spec = self._spec(name)  # the declaration: a bound is the same number in both systems
+                p.bounds = tuple(None if b is None else typed_bound(b, new) for b in (spec["low"], spec["high"]))
+                if spec["soft"] is not None:
+                    p.softbounds = tuple(b / new for b in spec["soft"])
+                if spec["step"] is not None:
+                    p.step = spec["step"] / new
                 value = getattr(self, name)
                 if value is not None:
-                    updates[name] = _shown(si_value(value, old, spec or {}), new, spec or {})
+                    updates[name] = _shown(si_value(value, old, spec), new, spec)
             self.param.update(updates)
             self._relabel()
 
@@ -113,8 +105,7 @@ class UnitAware(param.Parameterized):
                 continue
             value = getattr(self, name)
             if name in self._quantities and value is not None:
-                spec = field_at(self._fields[name]).spec if name in self._fields else {}
-                value = si_value(value, du.factor(self.units, self._quantities[name]), spec)
+                value = si_value(value, du.factor(self.units, self._quantities[name]), self._spec(name))
             values[name] = list(value) if isinstance(value, tuple) else value
         return values
 
@@ -125,11 +116,15 @@ class UnitAware(param.Parameterized):
             raise ValueError(f"{type(self).__name__}: unknown settings {', '.join(unknown)}")
         converted = {}
         for name, value in values.items():
-            if name in self._quantities:
-                value = du.from_si(self.units, self._quantities[name], value)
+            if name in self._quantities and value is not None:
+                value = _shown(value, du.factor(self.units, self._quantities[name]), self._spec(name))
             self._fit_bounds(name, value)
             converted[name] = value
         self.param.update(converted)
+
+    def _spec(self, name):
+        """The declaration of the field a dimensional parameter shows (every one of them shows one)."""
+        return field_at(self._fields[name]).spec
 
     def _fit_bounds(self, name, value):
         """Widen a number's hard bounds to hold ``value`` (a design may hold what no slider reaches)."""

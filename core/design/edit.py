@@ -7,11 +7,12 @@ the declaration of the field a path names, for the faces that take a path
 """
 
 import dataclasses
+import functools
 import json
 import math
 from dataclasses import dataclass
 
-from .._settings import BOUND_TOLERANCE, Section, range_rule, si_value, typed_bound
+from .._settings import BOUND_TOLERANCE, Section, new_section, range_rule, si_value, typed_bound
 from ..errors import TreadexError, describe
 from ..units import (
     CUBIC_INCH,
@@ -120,10 +121,21 @@ def design_fields(design=None):
     >>> next(f for f in fields if f.path == "mechanics.section.rib_ratio").value
     0.5
     """
+    if design is None:
+        return _declared(tuple(SECTIONS.items()))[0]
     out = []
-    for name, cls in SECTIONS.items():
-        _walk(cls() if design is None else getattr(design, name), name, name, out)
+    for name in SECTIONS:
+        _walk(getattr(design, name), name, name, out)
     return tuple(out)
+
+
+@functools.lru_cache(maxsize=4)
+def _declared(sections):
+    """The fields of a new design and the same by path, built once per set of sections (read-only)."""
+    out = []
+    for name, cls in sections:
+        _walk(new_section(cls), name, name, out)
+    return tuple(out), {f.path: f for f in out}
 
 
 def _walk(section, path, top, out):
@@ -149,13 +161,13 @@ def field_at(path):
     direction, stone_size, coverage, hurst, rolloff, file, file_spacing, file_lateral_spacing, file_unit, stiffness,
     reference_percentile, contact, poisson, contact_element_size
     """
-    fields = {f.path: f for f in design_fields()}
+    fields = _declared(tuple(SECTIONS.items()))[1]
     if path in fields:
         return fields[path]
     parts = str(path).split(".")
     if parts[0] not in SECTIONS:
         raise TreadexError(f"{path}: unknown section; valid: {', '.join(SECTIONS)}")
-    node = SECTIONS[parts[0]]()
+    node = new_section(SECTIONS[parts[0]])
     for depth, part in enumerate(parts[1:], start=1):
         if not dataclasses.is_dataclass(node):
             raise TreadexError(f"{path}: {'.'.join(parts[:depth])} has no fields")

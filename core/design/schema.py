@@ -22,7 +22,7 @@ Examples
 import dataclasses
 import functools
 
-from .._settings import Section, encode
+from .._settings import Section, encode, new_section
 from ..units import DISPLAY
 
 _NUMBER = {"type": "number"}
@@ -95,7 +95,7 @@ def field_schema(spec, default=None):
 
 def section_schema(cls, default=None):
     """The schema of a section: an object of its declared fields, no others, each optional in the file."""
-    default = cls() if default is None else default
+    default = new_section(cls) if default is None else default
     properties = {}
     for f in dataclasses.fields(cls):
         if f.metadata:
