@@ -162,8 +162,9 @@ def pixel_average(values, row_weights, col_weights):
     exactly 0 or 1 (so a slick gives T = 1, not 0.99999994).
     """
     out = area_average(values, row_weights, col_weights, dtype=np.float32)
-    out[np.abs(out) < ROUND_OFF] = 0.0
-    out[np.abs(out - 1.0) < ROUND_OFF] = 1.0
+    snap = np.float32(ROUND_OFF)  # in the array's own precision: a mean of pixels at 1e-6 stays 1e-6, not 0
+    out[np.abs(out) < snap] = 0.0
+    out[np.abs(out - 1.0) < snap] = 1.0
     return out
 
 

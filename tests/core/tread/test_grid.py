@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
@@ -62,6 +62,7 @@ class TestResample:
         k_rows=st.integers(1, 4),
         k_cols=st.integers(1, 4),
     )
+    @example(values=np.full((2, 2), 1e-6), k_rows=1, k_cols=4)  # hypothesis found it: snapped to 0 in float32
     def test_mean_conserved_when_elements_divide_the_image(self, values, k_rows, k_cols):
         pixels = np.kron(values, np.ones((k_rows * 2, k_cols * 3)))  # several pixels per element
         rows, cols = pixels.shape
