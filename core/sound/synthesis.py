@@ -42,6 +42,15 @@ UNITS = {"leading": "N", "trailing": "N", "total": "N", "velocity": "m/s", "radi
 SEEDED_ROADS = ("random", "aggregate")
 
 
+#: The JSON key of a gain in each unit (the source's unit per full scale).
+GAIN_KEYS = {"Pa": "gain_pa_per_fs", "N": "n_per_fs", "m/s": "m_per_s_per_fs"}
+
+
+def gain_key(unit):
+    """The key a gain in ``unit`` per full scale is reported under: gain_pa_per_fs, n_per_fs or m_per_s_per_fs."""
+    return GAIN_KEYS[unit]
+
+
 def source_unit(source):
     """The unit of a source's signal: N (zone forces), m/s (belt velocity) or Pa (pressure at 1 m)."""
     if source not in UNITS:
