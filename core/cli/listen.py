@@ -155,7 +155,9 @@ def run(args):
         "format": "float32" if args.float else "pcm16",
     }
     if args.compare is not None:
+        b = read_wav(files["b"]).samples
         report["pitch_tone_hz_b"] = sounds[1].pitch_tone
+        report["peak_dbfs_b"] = 20 * math.log10(float(abs(b).max())) if b.size and abs(b).max() > 0 else None
     if passes is not None:
         report["la_max_db"] = passes[0].la_max
         report["closest_approach_s"] = passes[0].closest_approach

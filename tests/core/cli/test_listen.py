@@ -58,6 +58,7 @@ def test_compare_writes_a_b_and_abab_at_one_gain(tmp_path):
     assert a.gain == b.gain == abab.gain == pytest.approx(out["n_per_fs"])
     assert abs(max(np.abs(a.samples).max(), np.abs(b.samples).max()) - 10 ** (-1 / 20)) < 1e-4  # the loudest at -1
     assert out["pitch_tone_hz_b"] / out["pitch_tone_hz"] == pytest.approx(100 / 80, rel=1e-3)
+    assert abs(max(out["peak_dbfs"], out["peak_dbfs_b"]) + 1) < 0.01
     assert abab.samples.size == 4 * 48000  # A, B, A, B: each part the whole 1 s sound (parts are at most 2 s)
     part = abab.samples.size // 4
     np.testing.assert_allclose(abab.samples[part // 2:part // 2 + 100], a.samples[part // 2:part // 2 + 100],
