@@ -15,9 +15,9 @@ __getattr__, __dir__, __all__ = _lazy.attach(
     submodules=["passby", "request", "synthesis", "wav"],
     submod_attrs={
         "request": ["ListeningRequest", "SOURCES", "MAX_SECONDS", "MIN_RATE", "MAX_RATE"],
-        "synthesis": ["LineSpectrum", "Sound", "gain_key", "listen", "listen_pair", "record_lines", "render",
-                      "shared_gain", "source_unit"],
+        "synthesis": ["LineSpectrum", "Sound", "gain_key", "listen", "listen_all", "listen_pair", "record_lines",
+                      "render", "shared_gain", "source_unit"],
         "passby": ["PassBy", "pass_by", "a_weighted", "fast_level"],
-        "wav": ["WavInfo", "read_wav", "write_wav", "ab_sequence"],
+        "wav": ["WavInfo", "read_wav", "wav_bytes", "write_wav", "ab_sequence"],
     },
 )

@@ -371,6 +371,24 @@ def shared_gain(sounds, request):
     return peak / 10 ** (request.level_peak_dbfs / 20)
 
 
+def listen_all(designs, request=None, cache=None, progress=None):
+    """Several designs' sounds at one gain (:func:`shared_gain`): what an A/B (or before/after) player plays.
+
+    Returns
+    -------
+    tuple
+        ``(sounds, gain)``: a list of :class:`Sound`, gain [unit per full scale].
+    """
+    request = ListeningRequest() if request is None else request
+    designs = list(designs)
+    sounds = []
+    for index, design in enumerate(designs):
+        part = None if progress is None else (
+            lambda f, m, i=index: progress((i + f) / len(designs), f"sound {i + 1} of {len(designs)}: {m}"))
+        sounds.append(listen(design, request, cache, part))
+    return sounds, shared_gain(sounds, request)
+
+
 def listen_pair(design_a, design_b, request=None, cache=None, progress=None):
     """Two designs' sounds at one gain (A/B comparisons are fair only at the same gain).
 

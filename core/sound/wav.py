@@ -43,12 +43,11 @@ def comment(values):
     return "; ".join(f"{k}={v}" for k, v in values.items())
 
 
-def write_wav(path, samples, rate, float32=False, title="", values=None):
-    """Write samples in full-scale units (|s| ≤ 1) as a mono WAV file with a LIST/INFO chunk.
+def wav_bytes(samples, rate, float32=False, title="", values=None):
+    """The bytes of a mono WAV file of samples in full-scale units (|s| ≤ 1), with a LIST/INFO chunk.
 
     Parameters
     ----------
-    path : str or Path
     samples : array_like
         The signal in full-scale units (1.0 = full scale), (N,).
     rate : int
@@ -62,13 +61,12 @@ def write_wav(path, samples, rate, float32=False, title="", values=None):
 
     Returns
     -------
-    Path
+    bytes
     """
+    import io
+
     import scipy.io.wavfile
 
-    path = Path(path)
-    if path.suffix.lower() != ".wav":
-        raise TreadexError(f"out: {path} is not a .wav file")
     x = np.asarray(samples, float)
     if x.ndim != 1 or not np.all(np.isfinite(x)):
         raise TreadexError("samples: must be a finite 1-D signal")
@@ -76,18 +74,24 @@ def write_wav(path, samples, rate, float32=False, title="", values=None):
     if peak > 1.0 + 1e-12:
         raise TreadexError(f"samples: the peak {20 * math.log10(peak):+.2f} dBFS lies above full scale")
     data = x.astype(np.float32) if float32 else np.rint(np.clip(x, -1, 1) * PCM16_FULL_SCALE).astype(np.int16)
-    scipy.io.wavfile.write(path, int(rate), data)
+    buffer = io.BytesIO()
+    scipy.io.wavfile.write(buffer, int(rate), data)
+    riff = buffer.getvalue()
+    if len(riff) % 2:  # chunks start on even offsets
+        riff += b"\0"
     fields = {"INAM": title or "treadex sound", "ISFT": "treadex"}
     if values:
         fields["ICMT"] = comment(values)
-    with open(path, "r+b") as file:
-        file.seek(0, 2)
-        if file.tell() % 2:  # chunks start on even offsets
-            file.write(b"\0")
-        file.write(_info_chunk(fields))
-        size = file.tell() - 8
-        file.seek(4)
-        file.write(struct.pack("<I", size))
+    riff += _info_chunk(fields)
+    return riff[:4] + struct.pack("<I", len(riff) - 8) + riff[8:]
+
+
+def write_wav(path, samples, rate, float32=False, title="", values=None):
+    """Write :func:`wav_bytes` to ``path`` (a .wav file); the path."""
+    path = Path(path)
+    if path.suffix.lower() != ".wav":
+        raise TreadexError(f"out: {path} is not a .wav file")
+    path.write_bytes(wav_bytes(samples, rate, float32, title, values))
     return path
 
 
@@ -139,19 +143,21 @@ def _info_fields(raw):
     return fields
 
 
-def read_wav(path):
-    """Read a WAV file written by :func:`write_wav` (or any mono PCM16 / float WAV).
+def read_wav(source):
+    """Read a WAV file written by :func:`write_wav` (or any mono PCM16 / float WAV): a path or the file's bytes.
 
     Returns
     -------
     WavInfo
     """
+    import io
+
     import scipy.io.wavfile
 
-    rate, data = scipy.io.wavfile.read(path)
-    raw = Path(path).read_bytes()
+    raw = bytes(source) if isinstance(source, (bytes, bytearray)) else Path(source).read_bytes()
     if raw[:4] != b"RIFF" or raw[8:12] != b"WAVE":
-        raise TreadexError(f"wav: {path} is not a RIFF WAVE file")
+        raise TreadexError("wav: not a RIFF WAVE file")
+    rate, data = scipy.io.wavfile.read(io.BytesIO(raw))
     if data.dtype == np.int16:
         samples, bits = data.astype(float) / PCM16_FULL_SCALE, 16
     else:
