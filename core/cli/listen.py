@@ -125,7 +125,7 @@ def run(args):
     if args.pass_by:
         passes = [_passed(s, d, args) for s, d in zip(sounds, designs)]
         signals = [p.pressure for p in passes]
-    gain = shared_gain([_Peak(x, s) for x, s in zip(signals, sounds)], request)
+    gain = shared_gain(sounds, request, signals)
     first = sounds[0]
     values = {"gain": repr(gain), "gain_unit": f"{first.unit}/FS", "source": first.source,
               "a_weighting": "yes" if request.a_weighting else "no", "pass_by": "yes" if args.pass_by else "no",
@@ -176,10 +176,3 @@ def run(args):
                          f"L_A,max {passes[0].la_max:.1f} dB at {passes[0].closest_approach:.3f} s\n")
     return 0
 
-
-class _Peak:
-    """A signal to share a gain with, named by its sound (:func:`core.sound.shared_gain` reads peak, unit, source)."""
-
-    def __init__(self, samples, sound):
-        self.peak = float(abs(samples).max()) if samples.size else 0.0
-        self.unit, self.source = sound.unit, sound.source

@@ -346,11 +346,12 @@ def _named(sound, source):
     return sound
 
 
-def shared_gain(sounds, request):
+def shared_gain(sounds, request, signals=None):
     """The one gain [unit per full scale] of sounds compared: the calibrated one, or the peak's.
 
     With ``request.gain`` every sound must fit in full scale; otherwise the loudest
-    sound's peak lands on ``request.level_peak_dbfs``.
+    sound's peak lands on ``request.level_peak_dbfs``. ``signals`` (one array per sound,
+    e.g. their pass-by pressures) are scaled instead of the sounds' own samples.
 
     Raises
     ------
@@ -358,10 +359,12 @@ def shared_gain(sounds, request):
         A sound too loud for the calibrated gain, or a silent sound to normalise.
     """
     sounds = list(sounds)
-    peak = max(s.peak for s in sounds)
+    peaks = [s.peak for s in sounds] if signals is None else [
+        float(np.max(np.abs(x))) if np.size(x) else 0.0 for x in signals]
+    peak = max(peaks)
     if request.gain is not None:
         if peak > request.gain:
-            loudest = max(sounds, key=lambda s: s.peak)
+            loudest = sounds[int(np.argmax(peaks))]
             raise TreadexError(f"gain: {request.gain:g} {loudest.unit} per full scale clips the {loudest.source} "
                                f"sound (its peak is {20 * math.log10(peak / request.gain):+.2f} dBFS)")
         return request.gain

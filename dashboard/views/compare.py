@@ -22,6 +22,7 @@ from .. import plots
 from ..literal import html_text
 from ..report import comparison_html
 from .base import TabView
+from .listening import compare_player
 
 #: The tables' look: compact rows, numbers to the right, a long value (a file name) wrapped.
 TABLE_CSS = """
@@ -67,7 +68,7 @@ class CompareView(TabView):
             pn.Row(tables, sizing_mode="stretch_width"),
             pn.pane.HoloViews(spectra, sizing_mode="stretch_width", linked_axes=False),
             pn.pane.HoloViews(bands, sizing_mode="stretch_width", linked_axes=False),
-            sizing_mode="stretch_width")
+            compare_player(state), sizing_mode="stretch_width")
 
     def _baseline_changed(self, event):
         self.clear_button.disabled = event.new is None

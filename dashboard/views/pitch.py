@@ -24,6 +24,7 @@ from core.tread.pitch_search import Objective
 from .. import units as du
 from ..literal import markdown_text
 from .base import TabView
+from .listening import pitch_player
 
 #: Colour (and its name, for the strip's title) of each pitch size, in ascending order of ratio.
 SIZE_COLOURS = (("#4c78a8", "blue"), ("#f2cf5b", "yellow"), ("#e45756", "red"), ("#72b7b2", "teal"),
@@ -105,7 +106,7 @@ class PitchView(TabView):
                                                                        self.param.before, self.param.units, which)),
                                                  sizing_mode="stretch_width") for which in ("spectrum", "levels")],
                              sizing_mode="stretch_width", css_classes=["w-pitch-compared"]),
-                      sizing_mode="stretch_width"),
+                      pitch_player(self), sizing_mode="stretch_width"),
             sizing_mode="stretch_width")
 
     def _enable(self):

@@ -18,6 +18,7 @@ from core import spectra
 from .. import plots
 from .. import units as du
 from .base import TabView
+from .listening import spectra_players
 from .zoom import KeptZoom
 
 #: The kind drawn as band levels; the others are spectra (curves).
@@ -66,7 +67,7 @@ class SpectraView(TabView):
         self._layout = pn.Column(controls, self.pane,
                                  self._text(pn.pane.Markdown, self._notes, self.param.run, height=70,
                                             sizing_mode="stretch_width"),  # fixed height: no page re-layout
-                                 sizing_mode="stretch_width")
+                                 spectra_players(state), sizing_mode="stretch_width")
 
     def _sync(self):
         if self.run is None:
