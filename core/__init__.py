@@ -31,7 +31,7 @@ _getattr, __dir__, __all__ = _lazy.attach(
     __name__,
     submodules=["budget", "cache", "cli", "cluster", "contact", "design", "embedded", "errors", "grid", "jobs",
                 "jsonfile", "mechanics", "paper", "pitch", "response", "road", "rolling", "roundoff", "simulation",
-                "spectra", "stages", "sweep", "tread", "units"],
+                "sound", "spectra", "stages", "sweep", "tread", "units"],
     submod_attrs={
         "design": ["Design", "EmbeddedFile"],
         "simulation": ["Simulation", "simulate"],
