@@ -202,3 +202,16 @@ def test_a_source_that_needs_an_unsolvable_belt_is_one_line(smooth_design):
                                            r"\(belt.width: 20 mm is narrower") as caught:
         listen(narrow, ListeningRequest(source="velocity", seconds=0.1))
     assert "\n" not in str(caught.value)
+
+
+def test_a_record_of_part_of_a_revolution_is_refused(smooth_design):
+    import warnings
+
+    from core import simulate
+    from core.sound import record_lines
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        partial = simulate(smooth_design.replace({"operating.revolutions": 1.5}), warn=False)
+    with pytest.raises(TreadexError, match="^operating: a record to synthesise must be whole revolutions, got 1.5"):
+        record_lines(partial, "leading")
