@@ -94,21 +94,12 @@ def _request(args):
                             gain=args.gain, roads=args.roads, point=args.point)
 
 
-def _passed(sound, design, args):
-    from ..sound import pass_by
-
-    if sound.unit != "Pa":
-        raise TreadexError(f"pass-by: the source must be a pressure at 1 m (--source radiated), got {sound.source}")
-    return pass_by(sound.samples, sound.rate, design.operating.speed, distance=args.microphone_distance,
-                   height=args.height_m, reflection=args.reflection)
-
-
 def _beside(out, tag):
     return out.with_name(f"{out.stem}-{tag}{out.suffix}")
 
 
 def run(args):
-    from ..sound import ab_sequence, gain_key, listen, read_wav, shared_gain, write_wav
+    from ..sound import PassBySettings, ab_sequence, gain_key, read_wav, render_files, wav_bytes
 
     out = Path(args.out)
     if out.suffix.lower() != ".wav":
@@ -117,29 +108,23 @@ def run(args):
     design = belt_from_args(args, design_from_args(args))
     designs = [design] if args.compare is None else [design, belt_from_args(args, load_project(args.compare,
                                                                                                "--compare"))]
+    passing = (PassBySettings(args.microphone_distance, args.height_m, args.reflection) if args.pass_by else None)
+    titles = [f"treadex: {request.source}"] if args.compare is None else ["A", "B"]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # a listener hears the design's notes in `treadex roll`
-        sounds = [listen(d, request) for d in designs]
-    signals = [s.samples for s in sounds]
-    passes = None
-    if args.pass_by:
-        passes = [_passed(s, d, args) for s, d in zip(sounds, designs)]
-        signals = [p.pressure for p in passes]
-    gain = shared_gain(sounds, request, signals)
+        rendered = render_files(designs, request, titles, passing, args.float)
+    sounds, passes, gain = rendered.sounds, rendered.passes or None, rendered.gain
     first = sounds[0]
-    values = {"gain": repr(gain), "gain_unit": f"{first.unit}/FS", "source": first.source,
-              "a_weighting": "yes" if request.a_weighting else "no", "pass_by": "yes" if args.pass_by else "no",
-              "pitch_tone_hz": f"{first.pitch_tone:.6g}", "design_key": design.key}
     if args.compare is None:
-        files = {"sound": write_wav(out, signals[0] / gain, request.rate, args.float, "treadex " + first.source,
-                                    values)}
+        files = {"sound": out}
+        out.write_bytes(rendered.files[0])
     else:
-        files = {"a": write_wav(_beside(out, "A"), signals[0] / gain, request.rate, args.float, "A", values),
-                 "b": write_wav(_beside(out, "B"), signals[1] / gain, request.rate, args.float, "B",
-                                values | {"design_key": designs[1].key,
-                                          "pitch_tone_hz": f"{sounds[1].pitch_tone:.6g}"}),
-                 "abab": write_wav(out, ab_sequence(signals[0] / gain, signals[1] / gain, request.rate),
-                                   request.rate, args.float, "A/B/A/B", values)}
+        files = {"a": _beside(out, "A"), "b": _beside(out, "B"), "abab": out}
+        a, b = (x / gain for x in rendered.signals)
+        contents = [*rendered.files, wav_bytes(ab_sequence(a, b, request.rate), request.rate, args.float, "A/B/A/B",
+                                               rendered.gain_values | {"source": request.source})]
+        for path, data in zip(files.values(), contents):
+            path.write_bytes(data)
     written = read_wav(next(iter(files.values()))).samples  # the peak of the file as written (16-bit steps)
     peak = float(abs(written).max()) if written.size else 0.0
     report = {

@@ -1,9 +1,9 @@
 """Audio players: the design's excitation as sound, made on request (a button) as a job of the session's runner.
 
-Each player renders its sounds through :func:`core.sound.listen_all` (so the sounds of a
-pair share one gain, the loudest peaking at -1 dBFS) in a job of the session's runner,
-with a progress bar, and shows them in Panel's ``Audio`` panes as WAV files with their
-gain in the LIST/INFO chunk (:func:`core.sound.wav_bytes`). Nothing is rendered on an
+Each player renders its sounds through :func:`core.sound.render_files`, the command
+line's path (so the sounds of a pair share one gain, the loudest peaking at -1 dBFS), in a
+job of the session's runner, with a progress bar, and shows them in Panel's ``Audio``
+panes as WAV files with their gain in the LIST/INFO chunk. Nothing is rendered on an
 edit: a player is made when its button is pressed. A bad request (or a belt that cannot
 be solved) is a notification, and the sounds already made stay.
 
@@ -56,7 +56,7 @@ class SoundPlayer(Viewer):
         if passing:
             self.source = "radiated"
         self.job = None
-        self.result = None  # the last rendering: {"files", "gain", "unit", "sounds", "passes"}
+        self.result = None  # the last rendering (core.sound.RenderedSounds)
         self.button = pn.widgets.Button(label="Listen", color="primary", css_classes=[f"w-listen-{kind}-button"])
         self.button.on_click(lambda event: self.render())
         self.bar = pn.indicators.Progress(value=0, max=100, sizing_mode="stretch_width", visible=False,
@@ -95,7 +95,10 @@ class SoundPlayer(Viewer):
         passing = self.passing
 
         def compute(job):
-            return render_sounds(designs, request, self.labels, passing, progress=job.report)
+            from core.sound import PassBySettings, render_files
+
+            return render_files(designs, request, [f"treadex: {label}" for label in self.labels],
+                                PassBySettings() if passing else None, progress=job.report)
 
         self.rendering, self.button.disabled = True, True
         self.bar.value, self.bar.visible = 0, True
@@ -117,16 +120,16 @@ class SoundPlayer(Viewer):
                 self.state.reject(job.error)
             return
         self.result = result = job.result
-        for label, data in zip(self.labels, result["files"]):
+        for label, data in zip(self.labels, result.files):
             self.audio[label].object = data
-        sound = result["sounds"][0]
-        text = (f"{result['gain']:.4g} {sound.unit} per full scale, shared; pitch tone "
+        sound = result.sounds[0]
+        text = (f"{result.gain:.4g} {sound.unit} per full scale, shared; pitch tone "
                 f"{sound.pitch_tone:.5g} Hz; {sound.seconds:g} s at {sound.rate} Hz")
-        if result["passes"]:
-            passing = result["passes"][0]
+        if result.passes:
+            passing = result.passes[0]
             text += (f"; pass-by at {passing.speed * 3.6:.4g} km/h, {passing.distance:g} m: L_A,max "
                      f"{passing.la_max:.1f} dB at {passing.closest_approach:.2f} s")
-            self.level.object = level_plot(result["passes"], self.labels)
+            self.level.object = level_plot(result.passes, self.labels)
         self.status.object = text
 
     def cancel(self):
@@ -135,30 +138,6 @@ class SoundPlayer(Viewer):
 
     def __panel__(self):
         return self._layout
-
-
-def render_sounds(designs, request, labels, passing=False, progress=None):
-    """The designs' sounds at one gain as WAV bytes (and their pass-bys): what a player shows.
-
-    Returns
-    -------
-    dict
-        ``files`` (WAV bytes per design), ``gain`` [unit per full scale], ``sounds``
-        (:class:`core.sound.Sound`), ``passes`` (:class:`core.sound.PassBy`, or empty).
-    """
-    from core.sound import listen_all, pass_by, shared_gain, wav_bytes
-
-    sounds, gain = listen_all(designs, request, progress=progress)
-    signals, passes = [s.samples for s in sounds], []
-    if passing:
-        passes = [pass_by(s.samples, s.rate, d.operating.speed) for s, d in zip(sounds, designs)]
-        signals = [p.pressure for p in passes]
-        gain = shared_gain(sounds, request, signals)
-    files = [wav_bytes(x / gain, request.rate, title=f"treadex: {label}",
-                       values={"gain": repr(gain), "gain_unit": f"{s.unit}/FS", "source": s.source,
-                               "design_key": d.key})
-             for x, s, d, label in zip(signals, sounds, designs, labels)]
-    return {"files": files, "gain": gain, "sounds": sounds, "passes": passes}
 
 
 def level_plot(passes, labels):

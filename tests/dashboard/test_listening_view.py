@@ -38,7 +38,7 @@ def test_the_pass_by_player_draws_its_level_history(state):
     player = spectra_players(state).passing
     player.seconds = 3.0
     assert player.render() is True
-    passing = player.result["passes"][0]
+    passing = player.result.passes[0]
     assert player.level.object is not None and "L_A,max" in player.status.object
     wav = read_wav(player.audio["pass-by"].object)
     assert wav.samples.size == passing.pressure.size and wav.values["gain_unit"] == "Pa/FS"

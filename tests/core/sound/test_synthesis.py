@@ -215,3 +215,18 @@ def test_a_record_of_part_of_a_revolution_is_refused(smooth_design):
         partial = simulate(smooth_design.replace({"operating.revolutions": 1.5}), warn=False)
     with pytest.raises(TreadexError, match="^operating: a record to synthesise must be whole revolutions, got 1.5"):
         record_lines(partial, "leading")
+
+
+def test_render_files_writes_each_design_at_one_gain(smooth_design):
+    from core.sound import PassBySettings, render_files
+
+    faster = smooth_design.replace({"operating.speed": 30.0})
+    request = ListeningRequest(seconds=0.5, rate=8000)
+    rendered = render_files([smooth_design, faster], request, ["A", "B"])
+    a, b = (read_wav(data) for data in rendered.files)
+    assert a.gain == b.gain == rendered.gain and a.fields["INAM"] == "A" and b.fields["INAM"] == "B"
+    peaks = [np.abs(w.samples).max() for w in (a, b)]
+    assert abs(20 * np.log10(max(peaks)) + 1) < 0.01 and min(peaks) < max(peaks)
+    np.testing.assert_allclose(b.signal, rendered.sounds[1].samples, atol=0.5 * rendered.gain / 32767 * (1 + 1e-9))
+    with pytest.raises(TreadexError, match="^pass-by: the source must be a pressure at 1 m"):
+        render_files([smooth_design], request, passing=PassBySettings())
