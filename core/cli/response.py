@@ -5,6 +5,7 @@ import warnings
 
 from ._common import DesignHelpFormatter, add_json_option, emit_json
 from ._design_args import add_belt_options, add_design_options, belt_from_args, design_from_args
+from ._response_fit import ACTIONS_EPILOG, attach_actions
 
 EPILOG = """examples:
   treadex response summer-4rib --load-n 4000 --speed-kmh 80 --json
@@ -25,13 +26,14 @@ def register(subparsers):
         help="belt response: Kropp's plate (or the ring) driven by the rolled excitation",
         description="Roll the design, drive the treadless tire's belt with the element forces of every step and "
         "report its modes, the radial velocity at the patch, the spindle force and a radiated-power proxy.",
-        epilog=EPILOG,
+        epilog=EPILOG + "\n" + ACTIONS_EPILOG,
         formatter_class=DesignHelpFormatter,
     )
     add_design_options(parser)
     add_belt_options(parser.add_argument_group("belt (Kropp's tensioned orthotropic plate on an elastic foundation)"))
     add_json_option(parser.add_argument_group("output"))
     parser.set_defaults(run=run)
+    attach_actions(parser)  # `treadex response fit …` and `fit-frf …`; everything else is the response as before
 
 
 def design_with_belt(args):

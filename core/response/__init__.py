@@ -7,7 +7,8 @@ equation, :mod:`~core.response.modes` the mode shapes and modal masses,
 :mod:`~core.response.receptance` the modal receptances, :mod:`~core.response.spindle`
 the spindle force, :mod:`~core.response.radiation` the radiated-power proxy, and
 :mod:`~core.response.response` the forced response that composes them, and
-:mod:`~core.response.summary` its plain values.
+:mod:`~core.response.summary` its plain values;
+:mod:`~core.response.calibration` fits the belt to a measured tire.
 :func:`core.simulation.respond` is the one path from a design to its response.
 """
 
@@ -15,7 +16,8 @@ import lazy_loader as _lazy
 
 __getattr__, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["belt", "forcing", "modes", "radiation", "receptance", "response", "rotation", "spindle", "summary"],
+    submodules=["belt", "calibration", "forcing", "modes", "radiation", "receptance", "response", "rotation", "spindle",
+                "summary"],
     submod_attrs={
         "belt": ["Belt", "MODELS", "natural_frequency", "plate_stiffness"],
         "modes": ["BeltModes", "belt_modes"],

@@ -42,6 +42,8 @@ CORRELATION_LIMIT = 0.99
 DIVERGENCE_RMS = 0.2
 #: Relative singular value of the scaled Jacobian below which a direction of the parameters is unconstrained.
 NULL_TOLERANCE = 1e-8
+#: Highest mode cutoff of a mobility fit [Hz] (the design's own mode cutoff's bound).
+MAX_MOBILITY_CUTOFF = 1e5
 _LOSS = ("loss_factor", "loss_exponent")
 _MAX_ROUNDS = 20
 
@@ -374,6 +376,14 @@ def fit_belt(belt, modes=None, mobility=None, lateral=0.0, free=None, fixed=None
     """
     if modes is None and mobility is None:
         raise TreadexError("belt fit: give measured modes, a mobility, or both")
+    if not (math.isfinite(lateral) and abs(lateral) < belt.width / 2):
+        raise TreadexError(f"belt fit: the drive's lateral position must lie inside the belt (|y| < "
+                           f"{belt.width / 2 * 1e3:g} mm), got {lateral * 1e3:g} mm")
+    if mobility is not None and mobility_cutoff is not None and not (
+            float(mobility.frequency.max()) < mobility_cutoff <= MAX_MOBILITY_CUTOFF):
+        raise TreadexError(f"belt fit: the mobility's mode cutoff must lie above its highest line "
+                           f"({float(mobility.frequency.max()):g} Hz) and at most {MAX_MOBILITY_CUTOFF:g} Hz, got "
+                           f"{mobility_cutoff:g} Hz")
     fixed = dict(fixed or {})
     damping = modes is not None and modes.loss_factor is not None
     names = free_parameters(belt.model, free, tuple(fixed), mobility is not None, damping)
