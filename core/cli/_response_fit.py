@@ -155,8 +155,9 @@ def _print_fit(values, out):
         top = max(r["measured_hz"] for r in values["modes"])
         out.write(f"{len(unmatched)} model modes below {top:.0f} Hz have no measured mode\n")
     if values["mobility"]:
-        out.write("mobility per 1/3-octave band (dB re 1 m/(s·N)), measured / fitted: " + ", ".join(
-            f"{b['centre_hz']:g} Hz {b['measured_db']:.1f}/{b['fitted_db']:.1f}" for b in values["mobility"]["bands"])
-            + "\n")
+        out.write("mobility per 1/3-octave band, dB re 1 m/(s·N): measured, fitted, difference\n")
+        for b in values["mobility"]["bands"]:
+            out.write(f"  {b['centre_hz']:6g} Hz {b['measured_db']:7.2f} {b['fitted_db']:7.2f} "
+                      f"{b['fitted_db'] - b['measured_db']:+6.2f}\n")
     if "written" in values:
         out.write(f"wrote {values['written']}\n")
