@@ -330,7 +330,9 @@ def response_section(simulation):
     summary = response_summary(simulation, response)
     peak = summary["spindle_force_peak_hz"]
     lowest = ", ".join(f"({m['n']}, {m['m']}) {m['f']:.1f} Hz" for m in summary["natural_frequencies_hz"][:4])
+    calibration = summary["calibration"]
     rows = [("belt model", summary["model"] + (", rotating" if summary["rotation"] else ""), ""),
+            ("belt parameters", f"fitted to {calibration}" if calibration else "chosen, not published", ""),
             ("modes summed", f"{summary['modes_used']} (natural frequency up to {summary['mode_cutoff_hz']:g} Hz)", ""),
             ("lowest modes (n, m)", lowest or "—", ""),
             ("overall radial velocity level", f"{summary['overall_velocity_level_db']:.1f}", "dB re 1e-9 m/s"),
@@ -341,8 +343,10 @@ def response_section(simulation):
     return [
         pn.pane.HTML("<h2>Tire response</h2><p>The treadless tire's belt (Kropp's tensioned orthotropic plate on an "
                      "elastic foundation, or the ring) driven by the rolled element forces, by modal superposition. "
-                     "The belt's default parameters are chosen, not published: compare treads on one belt, not the "
-                     "levels with measurements (docs/response.md).</p>" + _table(rows)),
+                     + (f"The belt was fitted to {html_text(calibration)} (docs/response.md, Calibrating to your "
+                        "tire).</p>" if calibration else
+                        "The belt's default parameters are chosen, not published: compare treads on one belt, not "
+                        "the levels with measurements (docs/response.md).</p>") + _table(rows)),
         pn.pane.HTML("<h3>Belt parameters</h3>" + _table(parameters)),
         pn.pane.HoloViews(levels_plot(response).opts(responsive=False, width=900, height=360)),
     ]

@@ -60,6 +60,8 @@ def run(args):
     out.write(f"{values['pattern']}: {values['model']} belt R {p['radius_m'] * 1e3:.4g} mm, b {p['width_m'] * 1e3:.4g} "
               f"mm, m'' {p['mass_per_area_kg_m2']:.4g} kg/m², T_x {p['tension_x_n_m']:.4g} N/m, "
               f"T_y {p['tension_y_n_m']:.4g} N/m, s {p['foundation_n_m3']:.4g} N/m³, η {p['loss_factor']:.3g}\n")
+    if values["calibration"]:
+        out.write(f"belt fitted to {values['calibration']}\n")
     lowest = values["natural_frequencies_hz"][:5]
     out.write(f"{values['modes_used']} modes up to {values['mode_cutoff_hz']:g} Hz; lowest: "
               + ", ".join(f"({m['n']},{m['m']}) {m['f']:.1f} Hz" for m in lowest) + "\n")

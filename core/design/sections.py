@@ -570,6 +570,9 @@ class BeltDesign(Section):
     rotation: bool = setting(False, kind=bool, label="Rotating belt", cli="rotation", app="basic",
                              doc="The belt's material moves through the patch: its waves are Doppler-shifted by ±n·V/R "
                                  "(kinematics only; False: the belt stands still).")
+    calibration: str = setting(None, kind=str, optional=True,
+                               doc="What the belt's parameters were fitted to, with the fit's RMS error (written by "
+                                   "treadex response fit and the app's Apply); None: chosen, not fitted.")
 
     def _check(self):
         if self.mode_cutoff < self.upper_frequency:

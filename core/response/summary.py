@@ -17,7 +17,8 @@ def response_summary(simulation, response):
     Returns
     -------
     dict
-        ``model``, ``rotation``, ``design_key``, ``pattern``, ``parameters`` (the belt's, SI),
+        ``model``, ``rotation``, ``design_key``, ``pattern``, ``parameters`` (the belt's, SI), ``calibration``
+        (what the belt was fitted to, None when its parameters are chosen),
         ``modes_used``, ``mode_cutoff_hz``, ``natural_frequencies_hz`` (``{n, m, f}`` below
         2 kHz), ``velocity_levels_db`` (bands and each output point's levels, dB re 1e-9 m/s),
         ``overall_velocity_level_db``, ``spindle_force_peak_hz``, ``radiated_power_proxy_db``
@@ -32,6 +33,7 @@ def response_summary(simulation, response):
         "design_key": simulation.design.key,
         "pattern": simulation.run.tread.name,
         "parameters": belt.as_dict(),
+        "calibration": simulation.design.belt.calibration,
         "modes_used": response.modes.count,
         "mode_cutoff_hz": response.modes.cutoff,
         "natural_frequencies_hz": belt_modes(belt, 2000.0).natural_frequencies(2000.0),

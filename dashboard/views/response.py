@@ -23,6 +23,7 @@ from core.response.summary import response_summary
 from ..forms import SettingsForm
 from ..literal import markdown_text
 from .base import TabView
+from .belt_fit import BeltFitPanel, measured_modes
 
 #: Lateral orders drawn as dispersion curves (the plate's lowest; the ring has one).
 CURVES = 6
@@ -42,24 +43,29 @@ class ResponseView(TabView):
         self._computing = None  # the design key of that job
         self._drawn_key = None  # the design key of the response drawn
         belt = state.belt
+        self.fit_panel = BeltFitPanel(state)
         settings = pn.Column(
             SettingsForm(belt, belt.basic_names(), notify=state.reject),
             pn.Card(SettingsForm(belt, belt.advanced_names(), notify=state.reject), title="Belt parameters",
                     collapsed=True, sizing_mode="stretch_width"),
+            self.fit_panel,
             width=340)
         self.status = pn.pane.Markdown("Computing the belt response…", sizing_mode="stretch_width",
                                        css_classes=["w-response-status"])
         self.summary = pn.pane.Markdown("", sizing_mode="stretch_width", css_classes=["w-response-summary"])
         self.panes = {name: pn.pane.HoloViews(None, sizing_mode="stretch_width", linked_axes=False)
-                      for name in ("dispersion", "excitation", "velocity", "levels", "spindle")}
+                      for name in ("dispersion", "excitation", "velocity", "levels", "spindle", "mobility")}
+        self.panes["mobility"].visible = False  # shown once a measured mobility is uploaded
         self._layout = pn.Column(
             pn.Row(settings, pn.Column(self.status, self.summary, sizing_mode="stretch_width"),
                    sizing_mode="stretch_width"),
             pn.Row(self.panes["dispersion"], self.panes["excitation"], sizing_mode="stretch_width"),
             pn.Row(self.panes["velocity"], self.panes["levels"], sizing_mode="stretch_width"),
             self.panes["spindle"],
+            self.panes["mobility"],
             sizing_mode="stretch_width",
         )
+        self.fit_panel.param.watch(lambda event: self._draw_measured(), ["modes", "mobility", "fit"])
         self.param.watch(lambda event: self._start(), ["simulation", "shown"])
         self.param.watch(lambda event: self._draw(), "units")
         self._start()
@@ -97,6 +103,7 @@ class ResponseView(TabView):
     def cancel(self):
         """Stop a running computation (the session is ending)."""
         self.state.jobs.drop(self.job)
+        self.fit_panel.cancel()
 
     # ------------------------------------------------------------------ drawing
     def _draw(self):
@@ -108,11 +115,23 @@ class ResponseView(TabView):
                               f"{summary['model']} belt{', rotating' if summary['rotation'] else ''} "
                               f"(design {summary['design_key'][:8]}).")
         self.summary.object = summary_markdown(summary)
-        self.panes["dispersion"].object = dispersion_plot(response)
         self.panes["excitation"].object = excitation_plot(response)
         self.panes["velocity"].object = velocity_plot(response)
         self.panes["levels"].object = levels_plot(response)
         self.panes["spindle"].object = spindle_plot(response)
+        self._draw_measured()
+
+    def _draw_measured(self):
+        """The dispersion curves with the uploaded modes over them, and the uploaded mobility over the model's."""
+        response = self.response
+        if response is None:
+            return
+        self.panes["dispersion"].object = dispersion_plot(response, measured_modes(self.fit_panel))
+        mobility = self.fit_panel.mobility
+        self.panes["mobility"].visible = mobility is not None
+        if mobility is not None:
+            self.panes["mobility"].object = mobility_plot(response.belt, mobility, self.fit_panel.drive_mm * 1e-3,
+                                                          self.fit_panel.fit)
 
     def __panel__(self):
         return self._layout
@@ -128,8 +147,9 @@ def summary_markdown(summary):
             f"Overall radial velocity level **{summary['overall_velocity_level_db']:.1f} dB** re 1e-9 m/s (mean of "
             f"the three points); spindle force peak {'—' if peak is None else f'{peak:.1f} Hz'}; radiated-power "
             f"proxy **{summary['radiated_power_proxy_db']:.1f} dB** re 1 pW.\n\n"
-            "The belt's default parameters are chosen, not published: compare treads on one belt, not levels "
-            "with measurements (docs/response.md).")
+            + (f"The belt fitted to {markdown_text(summary['calibration'])}." if summary["calibration"] else
+               "The belt's default parameters are chosen, not published: compare treads on one belt, not levels "
+               "with measurements (docs/response.md)."))
 
 
 def _db(values, reference):
@@ -158,8 +178,9 @@ def mode_excitation(response):
             np.sqrt([pairs[k][1] for k in keys]))
 
 
-def dispersion_plot(response):
-    """Natural frequency against circumferential order for the lowest lateral orders, the driven modes over them."""
+def dispersion_plot(response, measured=None):
+    """Natural frequency against circumferential order for the lowest lateral orders, the driven modes over them,
+    and ``measured`` modes ((n, m, f) arrays, or None) as white-edged markers."""
     belt, modes = response.belt, response.modes
     upper = float(response.frequency[-1])
     layers = []
@@ -174,11 +195,35 @@ def dispersion_plot(response):
     layers.append(hv.Points((n, f, level, m), kdims=["n", "f"], vdims=["modal force", "m"]).opts(
         color="modal force", cmap="inferno", size=6, colorbar=True, clabel="modal force at f [dB re 1 N]",
         tools=["hover"]))
+    if measured is not None:
+        n, m, f = measured
+        layers.append(hv.Scatter((n, f, m), "n", ["f", "m"], label="measured").opts(
+            color="#00c7be", marker="diamond", size=9, line_color="white", tools=["hover"]))
     return hv.Overlay(layers).opts(
         hv.opts.Curve(color=hv.Cycle("Category10")),
         hv.opts.Overlay(title="Belt dispersion, the modes the tread drives",
                         xlabel="circumferential order n", ylabel="frequency [Hz]", ylim=(0, upper), responsive=True,
                         height=360, legend_position="right"))
+
+
+def mobility_plot(belt, mobility, lateral, fit=None):
+    """The measured drive-point mobility over the design's belt's (and the fitted belt's) [dB re 1 m s⁻¹ N⁻¹]."""
+    from core.response.calibration.model import default_mobility_cutoff, drive_point_mobility, mobility_modes
+
+    cutoff = default_mobility_cutoff(mobility.frequency)
+    curves = [hv.Curve((mobility.frequency, _db(mobility.mobility, 1.0)), "frequency", "mobility",
+                       label="measured").opts(color="#8e8e93", line_width=2)]
+    lateral = float(np.clip(lateral, -0.49 * belt.width, 0.49 * belt.width))
+    for label, model, colour in (("design's belt", belt, "#007aff"),
+                                 ("fitted belt", None if fit is None else fit.belt, "#ff9500")):
+        if model is not None:
+            values = drive_point_mobility(model, mobility.frequency, lateral, mobility_modes(model, cutoff))
+            curves.append(hv.Curve((mobility.frequency, _db(values, 1.0)), "frequency", "mobility",
+                                   label=label).opts(color=colour, line_width=1.2))
+    return hv.Overlay(curves).opts(
+        hv.opts.Overlay(title="Drive-point mobility: measured and model", xlabel="frequency [Hz]",
+                        ylabel="mobility [dB re 1 m/(s·N)]", logx=True, responsive=True, height=300,
+                        legend_position="bottom"))
 
 
 def excitation_plot(response):

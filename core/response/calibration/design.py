@@ -21,7 +21,7 @@ def design_belt(design, model=None):
 
 
 def fit_design(design, modes=None, mobility=None, lateral=0.0, model=None, free=None, fixed=None, belt_mass=None,
-               mass_per_area=None, mobility_cutoff=None):
+               mass_per_area=None, mobility_cutoff=None, progress=None):
     """Fit the belt of ``design`` to measured modes and/or a mobility (:func:`~.fit.fit_belt`).
 
     Parameters
@@ -44,6 +44,8 @@ def fit_design(design, modes=None, mobility=None, lateral=0.0, model=None, free=
         Holds m'' at this value [kg/m²].
     mobility_cutoff : float, optional
         As in :func:`~.fit.fit_belt` [Hz].
+    progress : callable, optional
+        As in :func:`~.fit.fit_belt`: ``progress(fraction, message)``.
 
     Returns
     -------
@@ -65,4 +67,4 @@ def fit_design(design, modes=None, mobility=None, lateral=0.0, model=None, free=
             raise TreadexError("belt fit: the mass is given twice (a mass option and --fix mass_per_area)")
         fixed["mass_per_area"] = mass_per_area
     return fit_belt(belt, modes=modes, mobility=mobility, lateral=lateral, free=free, fixed=fixed,
-                    mobility_cutoff=mobility_cutoff)
+                    mobility_cutoff=mobility_cutoff, progress=progress)

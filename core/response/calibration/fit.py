@@ -94,12 +94,24 @@ class BeltFit:
                 "drive_lateral_m": self.drive_lateral, "reference_m_s_n": 1.0,
                 "rms_error_db": self.mobility_rms_error_db, "bands": [dict(row) for row in self.mobility_bands]},
             "evaluations": self.evaluations,
+            "description": self.description,
             "warnings": list(self.warnings),
         }
 
+    @property
+    def description(self):
+        """What the belt was fitted to, with the RMS error: "modes.csv (RMS error 0.262 %)"."""
+        errors = []
+        if self.rms_relative_error is not None:
+            errors.append(f"{100 * self.rms_relative_error:.3g} %")
+        if self.mobility_rms_error_db is not None:
+            errors.append(f"{self.mobility_rms_error_db:.3g} dB")
+        return f"{' and '.join(self.sources)} (RMS error {', '.join(errors)})"
+
     def apply(self, design):
-        """``design`` with this fit's belt: its model, the fitted and the held parameters (radius and width kept)."""
-        changes = {"belt.model": self.belt.model}
+        """``design`` with this fit's belt: its model, the fitted and the held parameters (radius and width kept),
+        and ``belt.calibration`` saying what it was fitted to (:attr:`description`)."""
+        changes = {"belt.model": self.belt.model, "belt.calibration": self.description}
         changes |= {f"belt.{name}": float(getattr(self.belt, name)) for name in (*self.free, *self.fixed)}
         return design.replace(changes)
 
@@ -158,6 +170,7 @@ class _Problem:
             belt, names, modes, mobility, lateral, orders)
         self.n = self.m = None  # the current assignment of every measured mode
         self.evaluations = 0
+        self.progress = None  # progress(evaluations), called at each evaluation
 
     def belt(self, x):
         return dataclasses.replace(self.base, **_from_x(self.names, x))
@@ -169,6 +182,8 @@ class _Problem:
 
     def residuals(self, x):
         self.evaluations += 1
+        if self.progress is not None:
+            self.progress(self.evaluations)
         belt = self.belt(x)
         parts = []
         if self.modes is not None:
@@ -336,7 +351,8 @@ def _start(belt, names, modes, n, m):
     return start
 
 
-def fit_belt(belt, modes=None, mobility=None, lateral=0.0, free=None, fixed=None, mobility_cutoff=None):
+def fit_belt(belt, modes=None, mobility=None, lateral=0.0, free=None, fixed=None, mobility_cutoff=None,
+             progress=None):
     """Fit the belt's parameters to measured natural frequencies, a drive-point mobility, or both.
 
     Parameters
@@ -358,6 +374,9 @@ def fit_belt(belt, modes=None, mobility=None, lateral=0.0, free=None, fixed=None
         the mobility's highest frequency, at least 2 kHz: :func:`~.model.default_mobility_cutoff`). The fit
         sums the fitted belt's own modes up to it (found again after each round), as
         :func:`~.synthetic.synthetic_mobility` does.
+    progress : callable, optional
+        ``progress(fraction, message)`` at every evaluation of the residuals (a job's ``report``: it may raise to
+        stop the fit); the fraction is that of the evaluations allowed.
 
     Returns
     -------
@@ -421,6 +440,10 @@ def fit_belt(belt, modes=None, mobility=None, lateral=0.0, free=None, fixed=None
             orders = mobility_modes(dataclasses.replace(belt, **start), cutoff)
         problem = _Problem(belt, fitted_names, modes, mobility, lateral, orders)
         problem.n, problem.m = n, m
+        allowed = (100 * len(fitted_names) + 100) * _MAX_ROUNDS
+        if progress is not None:
+            problem.progress = lambda count: progress(min(count / allowed, 0.99),
+                                                      f"belt fit: {count} evaluations of the residuals")
         # identifiable is a property of the data's orders, not of their values: judged at the design's belt
         reference = _to_x(fitted_names, [initial[k] for k in fitted_names])
         check_identifiable(problem.jacobian(reference), fitted_names, n, m, belt.model, mobility is not None)
@@ -432,7 +455,7 @@ def fit_belt(belt, modes=None, mobility=None, lateral=0.0, free=None, fixed=None
         rounds = 0
         for rounds in range(1, _MAX_ROUNDS + 1):
             result = scipy.optimize.least_squares(problem.residuals, x, jac=problem.jacobian, bounds=(lower, upper),
-                                                  method="trf", x_scale="jac", max_nfev=100 * len(x) + 100)
+                                                  method="trf", x_scale="jac", max_nfev=100 * len(x) + 100)  # per round
             x = result.x
             settled = True
             if modes is not None and not modes.labelled.all():
