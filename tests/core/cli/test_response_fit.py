@@ -51,6 +51,10 @@ def test_fit_writes_the_design_that_treadex_response_uses(files, tmp_path):
     used = json.loads(text)["parameters"]
     assert used["tension_y_n_m"] == pytest.approx(out["parameters"]["tension_y"]["value"], rel=1e-15)
     assert used["mass_per_area_kg_m2"] == pytest.approx(10.0, rel=1e-12)
+    assert design.belt.calibration == out["description"] and out["description"].startswith("modes.csv (RMS error ")
+    status, text, err = run("response", "--project", tmp_path / "fitted.treadex.json", "--element-mm", "4",
+                            "--load-n", "4000", "--speed-kmh", "80", "--fmax", "1500")
+    assert status == 0 and f"belt fitted to {out['description']}\n" in text
 
 
 def test_fit_prints_the_parameters_and_the_errors(files):
