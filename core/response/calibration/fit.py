@@ -473,7 +473,8 @@ def fit_belt(belt, modes=None, mobility=None, lateral=0.0, free=None, fixed=None
         if result.status <= 0 or not np.all(np.isfinite(x)) or not rms < DIVERGENCE_RMS:
             raise TreadexError(
                 f"belt fit: diverged: least_squares (trust-region reflective on the log-parameters "
-                f"{', '.join(fitted_names)}, bounds a factor 1e6 about the start) from the design's belt after "
+                f"{', '.join(fitted_names)}, bounds a factor 1e6 about the design's belt) from a non-negative linear "
+                f"start, after "
                 f"{rounds} matching round(s) and {problem.evaluations} evaluations ends at an RMS residual of "
                 f"{100 * rms:.3g} % ({result.message.rstrip('.')}); check the modes' labels and units, or "
                 "--fix the parameters known")
