@@ -169,6 +169,21 @@ class Session:
         return released
 
 
+def stylesheets_from_this_server(doc):
+    """Link Panel's stylesheets on this server for every session, also one that its WebSocket opened.
+
+    Panel sets a document's ``dist_url`` when it writes the session's page (the GET). A page whose
+    WebSocket connects after :data:`~core.cli.serve.SERVE_OPTIONS`' unused-session lifetime (2 s; a loaded
+    machine takes longer) gets a new session that no page was written for, and Panel would then link
+    every stylesheet of it on cdn.holoviz.org, which a machine offline cannot reach. This is Panel's own
+    choice for a written page (``panel.io.server.server_html_page_for_session``).
+    """
+    from panel.io.resources import LOCAL_DIST
+
+    rel_path = pn.state.rel_path
+    doc._template_variables.setdefault("dist_url", f"{rel_path}/{LOCAL_DIST}" if rel_path else LOCAL_DIST)
+
+
 def create_app(pattern=None):
     """One session's page in a BootstrapTemplate (no CDN fonts).
 
@@ -189,6 +204,7 @@ def create_app(pattern=None):
         return template
     if log.level == logging.NOTSET:  # `panel serve` sets the level of Bokeh's logger only
         log.setLevel(logging.INFO)
+    stylesheets_from_this_server(doc)
     sidebar = pn.Column(sizing_mode="stretch_width")
     # a note, not a spinner: ten spinning pages cost a browser on two cores more than the pages themselves
     # (docs/performance.md)

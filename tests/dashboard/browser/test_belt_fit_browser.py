@@ -48,5 +48,4 @@ def test_fit_apply_and_the_report(app, tmp_path):
     text = report.read_text(encoding="utf-8")
     assert "The belt was fitted to modes.csv (RMS error" in text and "fitted to modes.csv (RMS error" in text
     assert app.attr("error") == "" and "Traceback" not in page.content()
-    # a machine without a network cannot fetch Panel's CDN stylesheets (the app's other browser tests meet it too)
-    assert [e for e in app.console_errors if "net::ERR_NAME_NOT_RESOLVED" not in e] == []
+    assert app.console_errors == [] and app.outside_requests == []

@@ -66,6 +66,5 @@ def test_the_spectra_tabs_player_loads_the_designs_sound(app):
       audio.load();
     })""")
     assert ready["state"] >= 1 and ready["duration"] == pytest.approx(5.0, abs=0.01)  # chromium decoded it
-    # the page's own outside requests (Panel's CDN stylesheets) are the other browser tests' to check
-    errors = [e for e in app.console_errors if not (app.outside_requests and "ERR_NAME_NOT_RESOLVED" in e)]
-    assert app.attr("error") == "" and "Traceback" not in page.content() and errors == []
+    assert app.attr("error") == "" and "Traceback" not in page.content()
+    assert app.console_errors == [] and app.outside_requests == []
