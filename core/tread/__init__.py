@@ -17,7 +17,7 @@ import lazy_loader as _lazy
 __getattr__, __dir__, __all__ = _lazy.attach(
     __name__,
     submodules=["corrections", "geometry", "grid", "image", "library", "pattern", "pipeline", "pitch",
-                "pitch_constraints", "pitch_design", "pitch_search", "print_cleanup", "regions", "rib_factor",
+                "pitch_constraints", "pitch_design", "pitch_search", "print_cleanup", "regions", "rib_factor", "cad",
                 "segmentation"],
     submod_attrs={
         "image": ["DecodedImage", "decode_tread_image"],

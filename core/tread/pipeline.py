@@ -71,6 +71,9 @@ class TreadImageResult:
     grey : numpy.ndarray or None
         The analysed image's grey levels (after invert, deskew and crop), 0-255 as uint8, the
         pixels of ``contact``: what the segmentation is drawn over (None for a saved pattern).
+    drawing : core.tread.cad.band.DrawnBand or None
+        A CAD drawing's outlines and their exact fractions (None for an image); its
+        ``contact`` and ``pixel_t`` are then the elements' own.
     """
 
     pattern: TreadPattern
@@ -85,6 +88,7 @@ class TreadImageResult:
     rotation_deg: float = 0.0
     crop_box: tuple = None
     grey: np.ndarray = None
+    drawing: object = None
 
     def segmentation(self):
         """The segmentation as JSON values: method, threshold, quality, rotation_deg, crop_box."""

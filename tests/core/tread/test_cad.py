@@ -1,0 +1,182 @@
+"""CAD drawings (DXF, SVG) on the element grid: exact areas against independent oracles, units, formats, pitches."""
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+
+from core.tread.cad.band import drawing_layout, drawing_on_grid
+from core.tread.cad.coverage import cell_areas, ring_edges
+from core.tread.cad.drawing import analyse_tread_drawing, read_drawing
+from core.tread.cad.outlines import pitch_outlines
+from core.tread.rib_factor import rib_factor_law
+from patterns.drawings import shape_area, write_dxf, write_svg
+
+MM = 1e-3
+
+
+def supersampled(geometry, shape, cell, n):
+    """Brute-force oracle: the fraction of n × n sample points (cell-centred) of each cell inside ``geometry``."""
+    rows, cols = shape
+    offsets = (np.arange(n) + 0.5) / n
+    x = (np.arange(rows)[:, None] + offsets[None, :]).ravel() * cell[0]
+    y = (np.arange(cols)[:, None] + offsets[None, :]).ravel() * cell[1]
+    inside = shapely.contains_xy(geometry, x[:, None], y[None, :])
+    return inside.reshape(rows, n, cols, n).mean(axis=(1, 3))
+
+
+def exact_by_shapely(geometry, shape, cell):
+    """Independent exact oracle: shapely 2's vectorised intersection of every cell box with the geometry."""
+    rows, cols = shape
+    i, j = np.indices(shape)
+    boxes = shapely.box(i * cell[0], j * cell[1], (i + 1) * cell[0], (j + 1) * cell[1])
+    return shapely.area(shapely.intersection(boxes, geometry)) / (cell[0] * cell[1])
+
+
+# --------------------------------------------------------------------------- the exact coverage
+def test_lattice_rectangles_match_the_supersampled_oracle_within_one_over_n_squared():
+    """Rectangles whose edges lie on the sample lattice (off the element grid): every fraction within 1/N²."""
+    n, cell = 8, (1.0, 1.0)
+    rng = np.random.default_rng(3)
+    boxes = [shapely.box(*(sorted(rng.integers(0, 10 * n, 2) / n) + sorted(rng.integers(0, 8 * n, 2) / n))[::1])
+             for _ in range(6)]
+    boxes = [shapely.box(b.bounds[0], b.bounds[1], b.bounds[2] + 1 / n, b.bounds[3] + 1 / n) for b in boxes]
+    geometry = shapely.union_all(boxes)
+    fraction = cell_areas(ring_edges(geometry), (10, 8), cell) / 1.0
+    assert np.abs(fraction - supersampled(geometry, (10, 8), cell, n)).max() <= 1 / n**2
+
+
+def test_any_polygon_matches_the_oracles():
+    """A rotated, holed polygon: equal to shapely's exact cell intersections to round-off, and within the
+    supersampling bound of the brute-force oracle (the boundary crosses at most 4N + 4 of a cell's N² samples)."""
+    outer = shapely.affinity.rotate(shapely.box(1.3, 1.2, 8.9, 6.7), 17.0, origin="centroid")
+    geometry = outer.difference(shapely.Point(5.1, 3.8).buffer(1.7, quad_segs=64))
+    shape, cell, n = (12, 10), (0.9, 0.8), 48
+    fraction = cell_areas(ring_edges(geometry), shape, cell) / (cell[0] * cell[1])
+    assert np.abs(fraction - exact_by_shapely(geometry, shape, cell)).max() < 1e-12
+    assert np.abs(fraction - supersampled(geometry, shape, cell, n)).max() <= (4 * n + 4) / n**2
+    assert abs(fraction.sum() * cell[0] * cell[1] - geometry.area) < 1e-12 * geometry.area
+
+
+# --------------------------------------------------------------------------- through the files
+BLOCKS = [("rect", "TREAD", 1.0, 2.0, 12.0, 9.0),  # edges on the 1 mm grid
+          ("rect", "TREAD", 14.37, 3.61, 11.29, 7.77),  # off it
+          ("polygon", "TREAD", [(2.2, 14.1), (27.9, 15.3), (26.4, 27.8), (4.1, 25.2)]),
+          ("rect", "GROOVE", 5.0, 17.0, 3.3, 6.6)]  # a hole in the polygon
+PITCH = (30.0, 30.0)
+
+
+def drawn_contact_area():
+    return sum(shape_area(s) for s in BLOCKS if s[1] == "TREAD") - shape_area(BLOCKS[3])
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("drawings")
+    paths = {"mm.dxf": folder / "mm.dxf", "in.dxf": folder / "in.dxf", "mm.svg": folder / "mm.svg",
+             "in.svg": folder / "in.svg"}
+    write_dxf(paths["mm.dxf"], BLOCKS, PITCH, unit="mm")
+    write_dxf(paths["in.dxf"], BLOCKS, PITCH, unit="in")
+    write_svg(paths["mm.svg"], BLOCKS, PITCH, unit="mm")
+    write_svg(paths["in.svg"], BLOCKS, PITCH, unit="in")
+    return paths
+
+
+@pytest.mark.parametrize("name", ["mm.dxf", "in.dxf", "mm.svg", "in.svg"])
+def test_total_area_of_t_is_the_drawn_contact_area(files, name):
+    result = analyse_tread_drawing(files[name], element_size=1e-3)
+    pattern = result.pattern
+    area = pattern.T.sum() * pattern.dx * pattern.dy
+    assert abs(area - drawn_contact_area() * MM**2) <= 1e-9 * area
+    assert pattern.shape == (30, 30)
+
+
+def test_same_t_in_millimetres_inches_dxf_and_svg(files):
+    results = [analyse_tread_drawing(files[name], element_size=1.5e-3).pattern.T for name in files]
+    for other in results[1:]:
+        np.testing.assert_allclose(other, results[0], rtol=0, atol=1e-9)
+
+
+def test_circular_holes_within_a_thousandth_of_pi_r_squared(tmp_path):
+    holes = [(6.0, 6.0, 3.0), (18.3, 7.7, 4.4), (10.5, 20.2, 2.5)]
+    shapes = [("rect", "TREAD", 0.0, 0.0, 30.0, 30.0)] + [("circle", "GROOVE", a, c, r) for a, c, r in holes]
+    for suffix, write in ((".dxf", write_dxf), (".svg", write_svg)):
+        path = tmp_path / f"holes{suffix}"
+        write(path, shapes, PITCH)
+        outlines = pitch_outlines(read_drawing(path))
+        for a, c, r in holes:
+            hole = outlines.void.intersection(shapely.Point(a * MM, c * MM).buffer(1.01 * r * MM))
+            assert hole.area == pytest.approx(math.pi * (r * MM) ** 2, rel=1e-3)
+        pattern = analyse_tread_drawing(path, element_size=1e-3).pattern
+        void = (1 - pattern.T).sum() * pattern.dx * pattern.dy
+        assert void == pytest.approx(sum(math.pi * (r * MM) ** 2 for _, _, r in holes), rel=1e-3)
+
+
+def test_lines_and_arcs_join_and_a_sipe_is_its_width(tmp_path):
+    square = [(2.0, 2.0), (2.0, 20.0), (20.0, 20.0), (20.0, 2.0)]
+    shapes = [("lines", "TREAD", square), ("sipe", "SIPE", [(10.0, 4.0), (10.0, 18.0)], 0.4)]
+    path = tmp_path / "lines.dxf"
+    write_dxf(path, shapes, (24.0, 24.0))
+    pattern = analyse_tread_drawing(path, element_size=1e-3).pattern
+    area = pattern.T.sum() * pattern.dx * pattern.dy
+    assert area == pytest.approx((18 * 18 - 14 * 0.4) * MM**2, rel=1e-9)
+    # the 0.4 mm sipe is narrower than an element and still takes its area from the elements it crosses
+    assert pattern.T[9, 8] == pytest.approx(0.8, abs=1e-9) and pattern.T[10, 8] == pytest.approx(0.8, abs=1e-9)
+
+
+def test_rib_region_takes_the_rib_law(tmp_path):
+    shapes = [("rect", "TREAD", 0.0, 0.0, 20.0, 8.0), ("rect", "TREAD", 0.0, 12.0, 20.0, 8.0),
+              ("rect", "TIEBAR", 6.0, 8.0, 6.0, 4.0)]
+    path = tmp_path / "tiebar.svg"
+    write_svg(path, shapes, (20.0, 20.0))
+    result = analyse_tread_drawing(path, element_size=1e-3)
+    law = rib_factor_law("paper")
+    ((ratio, width, factor),) = result.drawing.rib_factors
+    assert ratio == 0.6 and width == pytest.approx(4e-3, rel=1e-6)
+    assert factor == float(law.factor(0.6, 4e-3))
+    T = result.pattern.T
+    assert np.all(T[6:12, 8:12] == pytest.approx(factor)) and np.all(T[:6, 8:12] == 0)
+    assert np.all(result.pattern.IT[6:12, 8:12] == 0)
+
+
+# --------------------------------------------------------------------------- one pitch, then the sequence
+def test_one_pitch_repeated_by_a_five_pitch_sequence(files):
+    from core.cli import main
+    from core.tread.pitch import pitch_lengths
+
+    sequence = "SMLMS"
+    result = analyse_tread_drawing(files["mm.dxf"], element_size=1e-3, pitch_sequence=sequence)
+    band = result.drawing
+    ratios = {"S": 0.8, "M": 1.0, "L": 1.2}
+    circumference = PITCH[0] * MM * sum(ratios[c] for c in sequence) / ratios["M"]
+    assert result.pattern.circumferential_length == pytest.approx(circumference, rel=1e-12)
+    lengths = pitch_lengths(sequence, circumference)
+    np.testing.assert_allclose(band.pitch_starts, np.concatenate([[0], np.cumsum(lengths)[:-1]]), rtol=1e-12)
+    # each pitch holds the drawn contact scaled by its ratio
+    per_pitch = drawn_contact_area() * MM**2
+    assert result.pattern.T.sum() * result.pattern.dx * result.pattern.dy == pytest.approx(
+        per_pitch * sum(ratios[c] for c in sequence), rel=1e-9)
+    # the band's c_h from its pitch starts, against `treadex pitch analyse`
+    import contextlib
+    import io
+    import json
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["pitch", "analyse", sequence, "--json"]) == 0
+    analysed = json.loads(out.getvalue())
+    orders = np.array(analysed["orders"])
+    c_h = np.abs(np.exp(-2j * np.pi * orders[:, None] * band.pitch_starts[None, :] / circumference).mean(axis=1))
+    np.testing.assert_allclose(c_h, analysed["amplitudes"], atol=1e-12)
+
+
+def test_a_full_band_drawing_is_read_as_it_is(tmp_path):
+    shapes = [("rect", "TREAD", 0.0, 0.0, 100.0, 10.0), ("rect", "GROOVE", 40.0, 0.0, 5.0, 10.0)]
+    path = tmp_path / "band.svg"
+    write_svg(path, shapes, (100.0, 10.0))
+    outlines = pitch_outlines(read_drawing(path))
+    layout = drawing_layout(outlines)
+    assert layout.count == 1 and layout.circumference_m == pytest.approx(0.1)
+    band = drawing_on_grid(outlines, layout, 1e-3, rib_factor_law("paper"), 0.5)
+    assert band.T.shape == (100, 10) and np.all(band.T[40:45] == 0) and np.all(band.T[:40] == 1)
