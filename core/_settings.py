@@ -17,6 +17,7 @@ import functools
 import hashlib
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import field
 
 import numpy as np
@@ -42,7 +43,7 @@ def setting(default, unit="", kind=float, low=None, high=None, low_open=False, h
         SI unit of the value ("m", "N", "Pa/m", ""; plain numbers have none).
     kind
         ``float``, ``int``, ``bool``, ``str``, a Section class, or one of the structured kinds "file",
-        "annotations", "strokes", "lengths", "probes".
+        "annotations", "strokes", "lengths", "probes", "mapping" (names to text, a :class:`FrozenMapping`).
     low, high : float, optional
         Bounds in SI; ``low_open``/``high_open`` make them exclusive.
     choices : tuple of str, optional
@@ -213,6 +214,8 @@ def coerce(where, value, spec):
         if not values:
             raise TreadexError(f"{where}: expected at least one length, got an empty list")
         return values
+    if kind == "mapping":
+        return parse_mapping(where, value)
     if kind == "probes":
         if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)):
             raise TreadexError(f"{where}: expected a list of [row, column] pairs, got {describe(value)}")
@@ -229,6 +232,68 @@ def coerce(where, value, spec):
             raise TreadexError(f"{where}: expected a {kind.__name__}, got {describe(value)}")
         return value
     raise TypeError(f"unknown setting kind {kind!r}")
+
+
+class FrozenMapping(Mapping):
+    """An immutable, hashable mapping of names to text: the value of a ``"mapping"`` field (``tread.layers``).
+
+    Examples
+    --------
+    >>> roles = FrozenMapping({"TREAD": "contact", "GROOVE": "void"})
+    >>> roles["GROOVE"], dict(roles) == {"TREAD": "contact", "GROOVE": "void"}, str(roles)
+    ('void', True, 'TREAD=contact,GROOVE=void')
+    """
+
+    def __init__(self, items=()):
+        self._items = tuple((str(k), str(v)) for k, v in (items.items() if isinstance(items, Mapping) else items))
+        self._lookup = dict(self._items)
+
+    def __getitem__(self, key):
+        return self._lookup[key]
+
+    def __iter__(self):
+        return iter(self._lookup)
+
+    def __len__(self):
+        return len(self._lookup)
+
+    def __hash__(self):
+        return hash(frozenset(self._lookup.items()))
+
+    def __eq__(self, other):
+        return isinstance(other, Mapping) and dict(self._lookup) == dict(other)
+
+    def __repr__(self):
+        return f"FrozenMapping({self._lookup!r})"
+
+    def __str__(self):
+        return ",".join(f"{k}={v}" for k, v in self._lookup.items())
+
+
+def parse_mapping(where, value):
+    """A mapping of names to text from a mapping or from ``"KEY=VALUE,KEY=VALUE"`` (a :class:`FrozenMapping`).
+
+    Examples
+    --------
+    >>> dict(parse_mapping("tread.layers", "TREAD=contact, TIEBAR=rib:0.6"))
+    {'TREAD': 'contact', 'TIEBAR': 'rib:0.6'}
+    """
+    if isinstance(value, str):
+        pairs = []
+        for part in (p.strip() for p in value.split(",")):
+            key, sign, text = part.partition("=")
+            if not sign or not key.strip() or not text.strip():
+                raise TreadexError(f"{where}: expected KEY=VALUE pairs separated by commas, got {value!r}")
+            pairs.append((key.strip(), text.strip()))
+        value = dict(pairs)
+    if not isinstance(value, Mapping):
+        raise TreadexError(f"{where}: expected a mapping of names to text, got {describe(value)}")
+    if not value:
+        raise TreadexError(f"{where}: expected at least one entry, got an empty mapping")
+    for key, text in value.items():
+        if not isinstance(key, str) or not key.strip() or not isinstance(text, str) or not text.strip():
+            raise TreadexError(f"{where}: expected names to text, got {key!r}: {describe(text)}")
+    return FrozenMapping(value)
 
 
 @functools.cache
@@ -327,6 +392,8 @@ def _prefixed(message, name, where):
 def encode(value, embed):
     if isinstance(value, (EmbeddedFile, Section)):
         return value.to_dict(embed)
+    if isinstance(value, FrozenMapping):
+        return dict(value)
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {f.name: encode(getattr(value, f.name), embed) for f in dataclasses.fields(value)}
     if isinstance(value, tuple):

@@ -528,6 +528,11 @@ def build_tread(tread):
 
     if tread.saved is not None:
         return saved_tread(tread.saved)
+    if tread.drawing is not None:
+        from .tread.cad.drawing import analyse_tread_drawing
+
+        with tread.drawing.materialised() as path:
+            return analyse_tread_drawing(path, **tread.drawing_options())
     options = tread.pipeline_options()
     if tread.image is None:
         return analyse_tread_file(pattern_metadata(tread.pattern)["image_path"], **options)

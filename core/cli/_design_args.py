@@ -88,6 +88,10 @@ def declared_options(part):
         if kind is bool:
             options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=FLAG, spec=spec))
             continue
+        if kind == "mapping":
+            options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=_mapping_text(spec["cli"]),
+                                   metavar="KEY=VALUE,…", spec=spec))
+            continue
         if kind is str:
             metavar = f.name.upper() if spec["choices"] is None else "|".join(spec["choices"])
             options.append(Setting(spec["cli"], f.name, f"{doc} ({DEFAULT})", type=str, metavar=metavar, spec=spec))
@@ -101,6 +105,19 @@ def declared_options(part):
         options.append(Setting(spec["cli"], f.name, f"{doc}{shown} ({DEFAULT})", scale, unit, _number_text(kind),
                                spec=spec, **us))
     return tuple(options)
+
+
+def _mapping_text(stem):
+    """argparse type of a ``"mapping"`` field: ``KEY=VALUE,KEY=VALUE``."""
+    def parse(text):
+        from .._settings import parse_mapping
+
+        try:
+            return parse_mapping(f"--{stem}", text)
+        except TreadexError as exc:
+            raise argparse.ArgumentTypeError(str(exc).split(": ", 1)[-1]) from None
+    parse.__name__ = "mapping"
+    return parse
 
 
 def _dest(prefix, stem):
@@ -134,7 +151,8 @@ def _probe(text):
 
 def add_tread_options(parser, saved=False):
     """SOURCE and the options that turn a tread image into T and IT (``saved``: also ``--tread tread.npz``)."""
-    parser.add_argument("source", nargs="?", metavar="SOURCE", help="tread image path or library pattern name")
+    parser.add_argument("source", nargs="?", metavar="SOURCE",
+                        help="tread image, CAD drawing (.dxf, .svg) or library pattern name")
     if saved:
         parser.add_argument("--tread", metavar="tread.npz",
                             help="a saved TreadPattern (`treadex tread --out`) instead of SOURCE: T and IT as saved")
@@ -298,7 +316,7 @@ def tread_from_args(args, base=None):
                            "(use its image as SOURCE instead)")
     tread = _replace(tread, changes)
     resolved = tread.resolved()
-    if args.pitch_sequence is not None and tread.saved is None and resolved.band == "image":
+    if args.pitch_sequence is not None and tread.saved is None and tread.drawing is None and resolved.band == "image":
         raise TreadexError(f"--pitch-sequence: {args.pitch_sequence!r} needs --tire-size or --circumference-mm "
                            "(without them the image is the whole band)")
     return tread
@@ -315,6 +333,10 @@ def _source_tread(source, changes):
 
     path = Path(source)
     if path.is_file():
+        from ..tread.cad.drawing import is_drawing
+
+        if is_drawing(path):
+            return TreadDesign.from_drawing(*_file_parts(read_input("SOURCE", path)), **changes)
         return TreadDesign.from_image(*_file_parts(read_input("SOURCE", path)), **changes)
     if source in list_patterns():
         return TreadDesign(pattern=source, **changes)

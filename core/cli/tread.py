@@ -15,6 +15,7 @@ EPILOG = """examples:
   treadex tread scan.png --width-mm 160 --annotations ribs.json --tire-size 205/55R16
   treadex tread footprint.jpg --width-mm 150 --invert --threshold 0.4
   treadex tread photo.jpg --width-mm 160 --method auto --deskew --crop auto --json
+  treadex tread pitch.dxf --pitch-sequence SMLMS --layers TREAD=contact,GROOVE=void,TIEBAR=rib:0.6 --json
   treadex tread --list
 
 orientation: image rows are the rolling direction, the top row enters the contact
@@ -78,6 +79,9 @@ def run(args):
     if args.save_annotations and result.regions is not None:
         save_annotations(args.save_annotations, result.regions.regions)
     report = pattern.summary()
+    if result.drawing is not None:
+        return _drawing_report(args, report, result, law)
+    report["source_kind"] = "library" if tread.pattern is not None else "saved" if tread.saved is not None else "image"
     report.update(result.segmentation())  # method, threshold, quality, rotation_deg, crop_box
     report["pixel_size_mm"] = [v * 1e3 for v in result.pixel_size]
     report["image_shape"] = list(result.contact.shape)
@@ -111,4 +115,37 @@ def run(args):
             at = f"({r['at_mm'][0]:.2f}, {r['at_mm'][1]:.2f})"
             out.write(f"{r['id']:>6} {at:>18} {r['area_mm2']:10.2f} {r['width_mm']:9.2f} "
                       f"{r['rib_height_ratio']:6.2f} {r['t']:6.3f}\n")
+    return 0
+
+
+def _drawing_report(args, report, result, law):
+    """What ``treadex tread`` says of a CAD drawing: its roles' areas, the pitch and the band."""
+    band = result.drawing
+    outlines = band.outlines
+    pattern = result.pattern
+    report.update(source_kind="drawing", drawing_format=outlines.kind, layers_found=list(outlines.layers),
+                  role_areas_mm2={role: area * 1e6 for role, area in outlines.role_areas().items()},
+                  drawn_pitch_mm=[outlines.length * 1e3, outlines.width * 1e3], full_band=outlines.full_band,
+                  pitch_starts_mm=[v * 1e3 for v in band.pitch_starts], rib_law=law.name,
+                  ribs=[{"rib_height_ratio": r, "width_mm": w * 1e3, "t": t} for r, w, t in band.rib_factors],
+                  land_sea_ratio=f"{100 * pattern.contact_ratio:.1f}:{100 * (1 - pattern.contact_ratio):.1f}")
+    if args.json:
+        emit_json(report)
+        return 0
+    out = sys.stdout
+    areas = ", ".join(f"{role} {area:.2f}" for role, area in report["role_areas_mm2"].items())
+    out.write(f"pattern        {report['name']}  ({report['source']}, {outlines.kind.upper()} drawing)\n")
+    out.write(f"drawn pitch    {outlines.length * 1e3:.4g} x {outlines.width * 1e3:.4g} mm"
+              + (" (the whole band)" if outlines.full_band else "") + f"; areas mm² {areas}\n")
+    out.write(f"element grid   {pattern.shape[0]} x {pattern.shape[1]}, "
+              f"element {report['element_size_mm'][0]:.4g} x {report['element_size_mm'][1]:.4g} mm "
+              "(rows = rolling direction, row 0 enters first; exact area fractions)\n")
+    out.write(f"contact ratio  {pattern.contact_ratio:.4f} (land:sea {report['land_sea_ratio']})   "
+              f"mean T {pattern.t_mean:.4f}\n")
+    lengths = sorted({round(v, 3) for v in report["pitch_lengths_mm"]})
+    out.write(f"pitches        {pattern.pitch_count} ({pattern.pitch_sequence}) around "
+              f"{report['circumference_mm']:.2f} mm; lengths {', '.join(f'{v:g}' for v in lengths)} mm\n")
+    for rib in report["ribs"]:
+        out.write(f"rib            ratio {rib['rib_height_ratio']:g}, width {rib['width_mm']:.3g} mm "
+                  f"→ T {rib['t']:.3g} ({law.name} law)\n")
     return 0

@@ -307,6 +307,14 @@ def parse_assignment(text, where="--set"):
         if spec["choices"] is not None and raw not in spec["choices"]:
             raise TreadexError(f"{flag}: {raw!r} is not one of {', '.join(map(str, spec['choices']))}")
         return path, raw
+    if kind == "mapping":  # KEY=VALUE,… or a JSON object
+        from .._settings import parse_mapping
+
+        try:
+            value = json.loads(raw) if raw.startswith("{") else raw
+        except ValueError:
+            raise TreadexError(f"{flag}: expected KEY=VALUE,… or a JSON object, got {raw!r}") from None
+        return path, parse_mapping(flag, value)
     if kind in (float, int):
         try:
             value = float(raw)

@@ -53,6 +53,7 @@ _STRUCTURED = {
                   "required": ["mode", "width", "points"], "additionalProperties": False},
     },
     "lengths": {"type": "array", "items": {"type": "number", "exclusiveMinimum": 0}, "minItems": 1},
+    "mapping": {"type": "object", "additionalProperties": {"type": "string", "minLength": 1}, "minProperties": 1},
     "probes": {"type": "array", "items": {"type": "array", "items": {"type": "integer", "minimum": 0},
                                           "minItems": 2, "maxItems": 2}},
 }

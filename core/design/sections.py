@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import paper
-from .._settings import Section, encode, setting
+from .._settings import FrozenMapping, Section, encode, setting
 from ..embedded import EmbeddedFile
 from ..errors import TreadexError
 from ..mechanics.section import TreadSection
@@ -25,6 +25,8 @@ from ..response.belt import Belt
 from ..road.halfspace import DEFAULT_POISSON
 from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness
 from ..rolling.run import TreadCompound
+from ..tread.cad.dxf import DRAWING_UNITS
+from ..tread.cad.outlines import DEFAULT_LAYERS
 from ..tread.geometry import CROP_MODES
 from ..tread.grid import MAX_ELEMENT_SIZE, MIN_ELEMENT_SIZE
 from ..tread.image import (
@@ -143,12 +145,26 @@ class TreadDesign(Section):
     image_pitches: tuple = setting(None, "m", kind="lengths", optional=True,
                                    doc="Lengths of the pitches the image holds.")
     image_pitch_letters: str = setting(None, kind=str, optional=True, doc="Letters of the image's pitches.")
+    drawing: EmbeddedFile = setting(None, kind="file", optional=True,
+                                    doc="An uploaded CAD drawing's bytes (.dxf or .svg): its outlines by layer.")
+    layers: FrozenMapping = setting(FrozenMapping(DEFAULT_LAYERS), kind="mapping", cli="layers",
+                                    doc="Role of each layer of a drawing: contact, void (groove, sipe) or rib:R (a "
+                                        "non-contacting rib of height ratio R); PITCH marks the pitch.")
+    unit: str = setting(None, kind=str, choices=tuple(DRAWING_UNITS), optional=True, cli="unit",
+                        doc="Unit of a drawing that states none (DXF without $INSUNITS, SVG without a physical size).")
+    pitch_length: float = setting(None, "m", low=MIN_IMAGE_LENGTH, high=MAX_IMAGE_LENGTH, optional=True,
+                                  cli="pitch-length-mm",
+                                  doc="Length of the pitch a drawing holds, from its top (instead of a PITCH "
+                                      "rectangle).")
 
     def _check(self):
-        sources = [name for name in ("pattern", "image", "saved") if getattr(self, name) is not None]
+        sources = [name for name in ("pattern", "image", "saved", "drawing") if getattr(self, name) is not None]
         if len(sources) != 1:
-            raise TreadexError(f"tread: give one source (a library pattern, an image or a saved pattern), "
+            raise TreadexError(f"tread: give one source (a library pattern, an image, a saved pattern or a drawing), "
                                f"got {' and '.join(sources) or 'none'}")
+        from ..tread.cad.outlines import check_layers
+
+        check_layers(self.layers)
         if self.pattern is not None:
             from ..tread.library import list_patterns
 
@@ -171,6 +187,11 @@ class TreadDesign(Section):
         return cls(pattern=None, image=EmbeddedFile(filename, data), **settings)
 
     @classmethod
+    def from_drawing(cls, filename, data, **settings):
+        """A tread from a CAD drawing's bytes (.dxf or .svg)."""
+        return cls(pattern=None, drawing=EmbeddedFile(filename, data), **settings)
+
+    @classmethod
     def from_saved(cls, filename, data):
         """A tread from a saved :class:`~core.tread.pattern.TreadPattern` (``.npz``): its T and IT as they are."""
         return cls(pattern=None, saved=EmbeddedFile(filename, data))
@@ -180,7 +201,7 @@ class TreadDesign(Section):
         """The tread's name: the pattern's, or the file's stem."""
         if self.pattern is not None:
             return self.pattern
-        return (self.image or self.saved).stem
+        return (self.image or self.saved or self.drawing).stem
 
     def library_defaults(self):
         """The settings the library pattern supplies (SI), or {} for an image."""
@@ -221,9 +242,25 @@ class TreadDesign(Section):
             raise TreadexError("tread.band: 'tire_size' needs a tire size")
         if values["band"] == "circumference" and values["circumference"] is None:
             raise TreadexError("tread.band: 'circumference' needs the circumference")
-        if values["width"] is None and values["length"] is None and values["resolution"] is None:
+        if (values["width"] is None and values["length"] is None and values["resolution"] is None
+                and self.drawing is None):  # a drawing has its own size
             raise TreadexError(f"tread: give the physical size of image {self.name!r} (width, length or resolution)")
-        return dataclasses.replace(self, **{k: v for k, v in values.items() if k not in ("pattern", "image", "saved")})
+        return dataclasses.replace(self, **{k: v for k, v in values.items()
+                                            if k not in ("pattern", "image", "saved", "drawing")})
+
+    def drawing_options(self):
+        """Options of :func:`core.tread.cad.drawing.analyse_tread_drawing` (SI) for the resolved tread."""
+        t = self.resolved()
+        options = {"layers": dict(t.layers), "unit": t.unit, "pitch_length": t.pitch_length,
+                   "element_size": t.element_size, "rib_factor_law": t.rib_factor_law, "it_threshold": t.it_threshold,
+                   "name": self.name, "source": self.drawing.filename}
+        if t.band == "tire_size":
+            options["tire_size"] = t.tire_size
+        elif t.band == "circumference":
+            options["circumference"] = t.circumference
+        if t.pitch_sequence.strip():
+            options["pitch_sequence"] = t.pitch_sequence.strip()
+        return options
 
     def pipeline_options(self):
         """Options of :func:`core.tread.pipeline.analyse_tread_image` (SI) for the resolved tread."""

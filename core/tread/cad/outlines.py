@@ -9,9 +9,9 @@
   :data:`~core.tread.cad.pieces.JOIN_TOLERANCE`; an open piece with a width on a void layer
   is a sipe, buffered to that width (flat ends). Outlines nested in an outline of the same
   layer are its holes (an island in a hole is rubber again).
-* **Precedence.** Void cuts ribs and contact, ribs cut contact: a groove drawn over a block
-  is a groove. Without any contact outline the pitch rectangle is the contact (a drawing of
-  grooves only).
+* **Precedence.** Ribs cut void and contact, void cuts contact: a groove drawn over a block
+  is a groove, a tie-bar drawn in its groove is a rib. Without any contact outline the
+  pitch rectangle is the contact (a drawing of grooves only).
 * **Frame.** The pitch is the bounding rectangle of the ``PITCH`` layer, else the outlines'
   bounding box; ``pitch_length`` sets its length from the top. Coordinates become the
   tread's: x along the rolling direction from the top of the sheet (which enters the
@@ -78,9 +78,9 @@ class PitchOutlines:
     contact : shapely geometry
         The contacting tread (void and ribs cut out).
     void : shapely geometry
-        Grooves and sipes.
+        Grooves and sipes (ribs cut out).
     ribs : tuple of (float, shapely.Polygon)
-        Each rib polygon with its height ratio (void cut out).
+        Each rib polygon with its height ratio.
     length, width : float
         The pitch's length along the rolling direction and its width [m].
     full_band : bool
@@ -172,14 +172,15 @@ def pitch_outlines(drawn, layers=None, pitch_length=None):
             by_role["rib"].setdefault(ratio, []).append(g)
         else:
             by_role[kind].append(g)
-    void = shapely.union_all(by_role["void"]) if by_role["void"] else shapely.Polygon()
     rib_union = shapely.Polygon()
     ribs = []
     for ratio in sorted(by_role["rib"], reverse=True):  # a higher rib wins where two overlap
-        region = shapely.difference(shapely.difference(shapely.union_all(by_role["rib"][ratio]), void), rib_union)
+        region = shapely.difference(shapely.union_all(by_role["rib"][ratio]), rib_union)
         rib_union = shapely.union(rib_union, region)
         ribs.extend((ratio, part) for part in shapely.get_parts(region)
                     if part.geom_type == "Polygon" and part.area > 0)
+    void = shapely.union_all(by_role["void"]) if by_role["void"] else shapely.Polygon()
+    void = shapely.difference(void, rib_union)  # a tie-bar is drawn inside its groove
     contact = shapely.union_all(by_role["contact"]) if by_role["contact"] else box
     contact = shapely.difference(shapely.difference(contact, void), rib_union)
     return PitchOutlines(contact=_polygons(contact), void=_polygons(void), ribs=tuple(ribs), length=float(length),
