@@ -180,3 +180,16 @@ def test_a_full_band_drawing_is_read_as_it_is(tmp_path):
     assert layout.count == 1 and layout.circumference_m == pytest.approx(0.1)
     band = drawing_on_grid(outlines, layout, 1e-3, rib_factor_law("paper"), 0.5)
     assert band.T.shape == (100, 10) and np.all(band.T[40:45] == 0) and np.all(band.T[:40] == 1)
+
+
+def test_a_pitch_length_instead_of_a_pitch_rectangle(tmp_path):
+    shapes = [("rect", "TREAD", 0.0, 0.0, 20.0, 10.0), ("rect", "GROOVE", 8.0, 0.0, 2.0, 10.0)]
+    path = tmp_path / "nopitch.dxf"
+    write_dxf(path, shapes, None)
+    drawn = pitch_outlines(read_drawing(path))
+    assert drawn.full_band and drawn.length == pytest.approx(0.02)
+    # the drawn rubber runs 20 mm; a 25 mm pitch leaves 5 mm of groove at its end
+    result = analyse_tread_drawing(path, pitch_length=25e-3, pitch_sequence="MM", element_size=1e-3)
+    T = result.pattern.T
+    assert T.shape == (50, 10) and not result.drawing.outlines.full_band
+    np.testing.assert_allclose(T[:, 0], np.tile([1] * 8 + [0] * 2 + [1] * 10 + [0] * 5, 2), atol=1e-12)
