@@ -98,7 +98,14 @@ def _pieces(entity, layer, within, sagitta, source):
             start, end = entity.dxf.start, entity.dxf.end
             yield Piece(layer, name, np.array([[start.x, start.y], [end.x, end.y]]), False)
         elif kind in ("ARC", "CIRCLE"):
-            points = _xy(entity.flattening(sagitta))
+            if tuple(entity.dxf.extrusion) == (0.0, 0.0, 1.0):  # in the plane: its points at once
+                centre, radius = entity.dxf.center, entity.dxf.radius
+                start, end = ((0.0, 2 * math.pi) if kind == "CIRCLE" else
+                              (math.radians(entity.dxf.start_angle), math.radians(entity.dxf.end_angle)))
+                end = end + 2 * math.pi if end <= start else end
+                points = arc_points((centre.x, centre.y), radius, start, end, sagitta)
+            else:
+                points = _xy(entity.flattening(sagitta))
             yield Piece(layer, name, points, kind == "CIRCLE")
         elif kind in ("ELLIPSE", "SPLINE"):
             points = _xy(entity.flattening(sagitta))
