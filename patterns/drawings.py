@@ -113,3 +113,61 @@ def shape_area(shape):
         points = shape[2]
         return shape[3] * sum(math.dist(p, q) for p, q in zip(points, points[1:]))
     raise ValueError(f"unknown shape {kind!r}")
+
+
+# --------------------------------------------------------------------------- the library's drawings
+def block_tiebar_pitch():
+    """One 32 × 160 mm pitch of a block pattern (DXF): three circumferential grooves, shoulder slots, holes,
+    two sipes and a tie-bar in the centre groove."""
+    shapes = [("rect", "TREAD", 0.0, 0.0, 32.0, 160.0)]
+    shapes += [("rect", "GROOVE", 0.0, c, 32.0, w) for c, w in ((30.0, 8.0), (76.0, 10.0), (122.0, 8.0))]
+    shapes += [("rect", "GROOVE", 14.0, 0.0, 4.0, 30.0), ("rect", "GROOVE", 14.0, 130.0, 4.0, 30.0)]
+    shapes += [("circle", "GROOVE", 6.0, 15.0, 2.0), ("circle", "GROOVE", 26.0, 145.0, 2.0)]
+    shapes += [("sipe", "SIPE", [(8.0, 40.0), (8.0, 74.0)], 0.4), ("sipe", "SIPE", [(24.0, 40.0), (24.0, 74.0)], 0.4)]
+    shapes += [("rect", "TIEBAR", 10.0, 76.0, 6.0, 10.0)]
+    return shapes, (32.0, 160.0), "dxf", "A block pitch with a tie-bar (0.6 of the tread height) in its centre groove."
+
+
+def directional_pitch():
+    """One 30 × 150 mm pitch of slanted blocks (SVG), each with a round hole."""
+    shapes = []
+    for k in range(4):
+        c0 = 5.0 + 36.0 * k
+        shapes.append(("polygon", "TREAD", [(0.0, c0), (0.0, c0 + 28.0), (30.0, c0 + 34.0), (30.0, c0 + 6.0)]))
+        shapes.append(("circle", "GROOVE", 15.0, c0 + 17.0, 2.5))
+    return shapes, (30.0, 150.0), "svg", "A directional pitch of four slanted blocks, each with a round hole."
+
+
+DRAWINGS = {"block-tiebar-pitch": block_tiebar_pitch, "directional-pitch": directional_pitch}
+
+
+def drawing_truth(shapes, pitch):
+    """The role areas of a library drawing from its shapes, by closed forms [mm²].
+
+    The library's shapes are laid out so that these add: grooves, holes and sipes lie inside the rubber
+    without overlapping one another, and a tie-bar lies inside its groove.
+    """
+    rib = sum(shape_area(s) for s in shapes if s[1] == "TIEBAR")
+    void = sum(shape_area(s) for s in shapes if s[1] in ("GROOVE", "SIPE")) - rib
+    rubber = sum(shape_area(s) for s in shapes if s[1] == "TREAD")
+    return {"contact": rubber - void - rib, "void": void, "rib:0.6": rib} if rib else {"contact": rubber - void,
+                                                                                      "void": void}
+
+
+def generate_drawings(out_dir):
+    """Write every library drawing and its truth (``<name>.json``) into ``out_dir``; returns the names."""
+    import json
+    from pathlib import Path
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    for name, make in DRAWINGS.items():
+        shapes, pitch, kind, description = make()
+        filename = f"{name}.{kind}"
+        (write_dxf if kind == "dxf" else write_svg)(out / filename, shapes, pitch)
+        record = {"name": name, "drawing": filename, "description": description, "pitch_mm": list(pitch),
+                  "role_areas_mm2": drawing_truth(shapes, pitch),
+                  "provenance": {"generator": "patterns/generate.py", "function": f"patterns.drawings.{make.__name__}",
+                                 "synthetic": True}}
+        (out / f"{name}.json").write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
+    return list(DRAWINGS)

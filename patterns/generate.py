@@ -312,6 +312,9 @@ def generate(out_dir=None):
             },
         }
         (out / f"{name}.json").write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
+    from .drawings import generate_drawings
+
+    generate_drawings(out / "drawings")  # CAD drawings (DXF, SVG) and their truth
     return list(PATTERNS)
 
 

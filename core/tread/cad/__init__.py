@@ -11,11 +11,12 @@ import lazy_loader as _lazy
 
 __getattr__, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["band", "coverage", "drawing", "dxf", "outlines", "pieces", "svg"],
+    submodules=["band", "coverage", "drawing", "dxf", "library", "outlines", "pieces", "svg"],
     submod_attrs={
         "drawing": ["DRAWING_SUFFIXES", "analyse_tread_drawing", "is_drawing", "read_drawing"],
         "outlines": ["DEFAULT_LAYERS", "PitchOutlines", "parse_role", "pitch_outlines"],
         "band": ["DrawnBand", "drawing_layout", "drawing_on_grid"],
         "coverage": ["cell_areas", "ring_edges"],
+        "library": ["drawing_metadata", "list_drawings"],
     },
 )
