@@ -143,7 +143,8 @@ def _drawing_report(args, report, result, law):
     out.write(f"contact ratio  {pattern.contact_ratio:.4f} (land:sea {report['land_sea_ratio']})   "
               f"mean T {pattern.t_mean:.4f}\n")
     lengths = sorted({round(v, 3) for v in report["pitch_lengths_mm"]})
-    out.write(f"pitches        {pattern.pitch_count} ({pattern.pitch_sequence}) around "
+    sequence = pattern.pitch_sequence if len(pattern.pitch_sequence) <= 24 else pattern.pitch_sequence[:24] + "…"
+    out.write(f"pitches        {pattern.pitch_count} ({sequence}) around "
               f"{report['circumference_mm']:.2f} mm; lengths {', '.join(f'{v:g}' for v in lengths)} mm\n")
     for rib in report["ribs"]:
         out.write(f"rib            ratio {rib['rib_height_ratio']:g}, width {rib['width_mm']:.3g} mm "

@@ -55,6 +55,25 @@ class DrawnBand:
         """Where each pitch starts along the band [m]."""
         return np.concatenate([[0.0], np.cumsum(self.layout.lengths_m)[:-1]])
 
+    def outline_rings(self):
+        """Every outline of the band by role, each pitch placed and scaled: [(role, points)], role ``contact``,
+        ``void`` or ``rib:R``, points (n, 2) of a closed ring (exteriors counter-clockwise in (x, y), holes
+        clockwise), x along the band and y across [m]."""
+        import shapely
+
+        o = self.outlines
+        roles = [("contact", o.contact), ("void", o.void)] + [(f"rib:{r:g}", p) for r, p in o.ribs]
+        scale = np.asarray(self.layout.lengths_m) / o.length
+        out = []
+        for role, geometry in roles:
+            parts = shapely.get_parts(geometry)
+            polygons = shapely.orient_polygons(parts[shapely.get_type_id(parts) == 3]) if parts.size else parts
+            for ring in shapely.get_rings(polygons) if polygons.size else ():
+                points = shapely.get_coordinates(ring)
+                for start, factor in zip(self.pitch_starts, scale):
+                    out.append((role, np.column_stack([start + points[:, 0] * factor, points[:, 1]])))
+        return out
+
 
 def drawing_layout(outlines, pitch_sequence=None, circumference=None, ratios=None):
     """The pitches around the band of a drawn pitch (a full-band drawing without them is one pitch, as drawn).

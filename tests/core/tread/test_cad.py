@@ -193,3 +193,19 @@ def test_a_pitch_length_instead_of_a_pitch_rectangle(tmp_path):
     T = result.pattern.T
     assert T.shape == (50, 10) and not result.drawing.outlines.full_band
     np.testing.assert_allclose(T[:, 0], np.tile([1] * 8 + [0] * 2 + [1] * 10 + [0] * 5, 2), atol=1e-12)
+
+
+def test_outline_rings_are_the_band_s_outlines(files):
+    """The rings drawn over T (report, app, docs): each pitch's, scaled; their signed areas add to the role's."""
+    result = analyse_tread_drawing(files["mm.svg"], element_size=1e-3, pitch_sequence="SML")
+    rings = result.drawing.outline_rings()
+
+    def signed(points):
+        x, y = points[:, 0], points[:, 1]
+        return 0.5 * np.sum(x[:-1] * y[1:] - x[1:] * y[:-1])
+
+    contact = [signed(p) for role, p in rings if role == "contact"]
+    assert len(contact) % 3 == 0 and min(contact) < 0 < max(contact)  # exteriors and a hole, in each pitch
+    assert sum(contact) == pytest.approx(drawn_contact_area() * MM**2 * 3.0, rel=1e-9)
+    last = max(p[:, 0].max() for _, p in rings)  # the L pitch's polygon reaches 27.9 of its 30 mm, scaled by 1.2
+    assert last == pytest.approx(result.pattern.circumferential_length - 2.1e-3 * 1.2, rel=1e-12)
