@@ -152,8 +152,9 @@ def tread_image(result, units, selected=None, interactive=True, backdrop="image"
 
     ``backdrop`` "image" draws the analysed image's grey levels (``result.grey``) under the
     contact/groove boundary the segmentation found; "T" draws the pixel-level T instead.
-    The overlay always has the same five layers, backdrop, segmentation outline, groove
-    outlines, the picked region and the ids, whatever the tread and the pick (a layer
+    The overlay always has the same six layers, backdrop, segmentation outline, groove
+    outlines, the picked region, the ids and a drawing's outlines by role
+    (:func:`drawing_outlines`), whatever the tread and the pick (a layer
     with nothing to show is blank): a ``hv.DynamicMap`` that later gains a layer draws it
     above the others and adds it to the backdrop's hover tool, so a pick would hide the
     ids and the hover would read the pick layer. ``interactive`` False (the static
@@ -182,6 +183,8 @@ def tread_image(result, units, selected=None, interactive=True, backdrop="image"
         points = [(_len(units, r.point_m[1]), _len(units, r.point_m[0]), str(r.id)) for r in result.regions.regions]
     title = (f"Tread image and its segmentation ({segmentation_title(result)})" if image_shown
              else f"Tread image: T per pixel ({segmentation_title(result)})")
+    if getattr(result, "drawing", None) is not None:
+        title = "Tread drawing: T per element and the outlines (contact green, void blue, rib orange)"
     layers = [
         band_image(base, px_x * step, px_y * step, units, title, "grey [-]" if image_shown else "T [-]",
                    cmap="gray", width=width).opts(tools=["hover", "tap"]),
@@ -191,10 +194,26 @@ def tread_image(result, units, selected=None, interactive=True, backdrop="image"
                    width=width).opts(colorbar=False, alpha=0.9, tools=[], clipping_colors=MASK_CLIPPING),
         band_image(pick, px_x * step, px_y * step, units, "", "picked", cmap=["#ff9500"], clim=(0.5, 1),
                    width=width).opts(colorbar=False, alpha=0.6, tools=[], clipping_colors=MASK_CLIPPING),
-        hv.Labels(points, kdims=["across", "along"], vdims=["id"]).opts(  # last: the ids above the pick
+        hv.Labels(points, kdims=["across", "along"], vdims=["id"]).opts(  # the ids above the pick
             text_color="#0a84ff", text_font_size="10pt"),
+        drawing_outlines(result, units),  # a CAD drawing's outlines by role (empty for an image, which has ids)
     ]
     return hv.Overlay(layers).opts(title=title + (" · tap a groove" if interactive else ""))
+
+
+#: Outline colours of a drawing's roles.
+ROLE_COLOURS = {"contact": "#34c759", "void": "#0a84ff", "rib": "#ff9500"}
+
+
+def drawing_outlines(result, units):
+    """A CAD drawing's outlines over its band, coloured by role (contact, void, rib); empty for an image."""
+    band = getattr(result, "drawing", None)
+    paths = [] if band is None else [
+        {"across": _len(units, points[:, 1]), "along": _len(units, points[:, 0]), "role": role.split(":")[0]}
+        for role, points in band.outline_rings()]
+    return hv.Path(paths, kdims=["across", "along"], vdims=["role"]).opts(
+        color=hv.dim("role").categorize(ROLE_COLOURS, default=ROLE_COLOURS["rib"]), line_width=1.5,
+        tools=[])
 
 
 def histories(run, units, names):

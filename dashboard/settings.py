@@ -243,8 +243,9 @@ class TreadSettings(_Tread):
     _paths = {k: v for k, v in _Tread._paths.items()
               if k not in ("width", "length", "threshold", "band", "tire_size", "circumference")}
 
-    source = param.Selector(default="library", objects=["library", "image", "saved"], precedence=0.1,
-                            doc="The tread: a library pattern, an uploaded image or an uploaded saved pattern (.npz).")
+    source = param.Selector(default="library", objects=["library", "image", "saved", "drawing"], precedence=0.1,
+                            doc="The tread: a library pattern, an uploaded image, an uploaded saved pattern (.npz) "
+                                "or an uploaded CAD drawing (.dxf, .svg).")
     pattern = param.Selector(default="summer-4rib", objects=["summer-4rib"], precedence=0.2,
                              doc="Library pattern (its image and metadata); choosing one resets the tread settings "
                                  "to its own.")
@@ -278,7 +279,7 @@ class TreadSettings(_Tread):
         tread = design.tread
         resolved = tread.resolved()
         values = {"source": "library" if tread.pattern is not None else "image" if tread.image is not None
-                  else "saved"}
+                  else "drawing" if tread.drawing is not None else "saved"}
         if tread.pattern is not None:
             values["pattern"] = tread.pattern
         for name in ("width", "length", "element_size", "invert", "depth_map", "rib_factor_law", "pitch_sequence",
@@ -302,6 +303,12 @@ class TreadSettings(_Tread):
         elif self.band == "circumference":
             settings["circumference"] = si["circumference"]
         return settings
+
+    def drawing_settings(self):
+        """The settings a newly uploaded drawing takes from the form (SI): element size, law, band, sequence."""
+        settings = self.image_settings()
+        return {name: settings[name] for name in ("element_size", "rib_factor_law", "it_threshold", "band",
+                                                  "tire_size", "circumference") if name in settings}
 
 
 FootprintSettings = declared_settings("footprint",

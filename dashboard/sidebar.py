@@ -58,11 +58,12 @@ class TreadPanel(Viewer):
     def __init__(self, state, **params):
         super().__init__(**params)
         self.state = state
-        self.upload = _upload("Tread image", ".png,.jpg,.jpeg,.tif,.tiff,.bmp,.npz", state.upload_tread_image,
+        self.upload = _upload("Tread image", ".png,.jpg,.jpeg,.tif,.tiff,.bmp,.npz,.dxf,.svg", state.upload_tread_image,
                               state.refuse_large_upload, "w-upload-tread")
         self._layout = pn.Column(
             pn.pane.Markdown(f"Upload a tread image (PNG, JPEG, TIFF, BMP; at most "
-                             f"{MAX_UPLOAD_BYTES // 2**20} MB) or a saved pattern (.npz), or pick a library "
+                             f"{MAX_UPLOAD_BYTES // 2**20} MB), a saved pattern (.npz) or a CAD drawing (.dxf, "
+                             ".svg: its outlines by layer, one pitch repeated by the sequence), or pick a library "
                              "pattern: its own size, band and pitches are shown, and an edit overrides one. Image "
                              "rows are the rolling direction; the top row enters the patch first."),
             self.upload, settings_panel(state.tread, state.reject), sizing_mode="stretch_width")

@@ -254,7 +254,8 @@ class AppState(param.Parameterized):
         design = simulation.design
         self._show(design, simulation)
         if design.tread.pattern is None:
-            kind = "image" if design.tread.image is not None else "saved"
+            kind = ("image" if design.tread.image is not None else "drawing" if design.tread.drawing is not None
+                    else "saved")
             if self.uploads.get(kind) != design.tread:
                 self.uploads = {**self.uploads, kind: design.tread}
         tread = simulation.tread
@@ -315,7 +316,7 @@ class AppState(param.Parameterized):
         else:
             tread = self.uploads.get(source)
             if tread is None:
-                what = "an image" if source == "image" else "a saved pattern (.npz)"
+                what = {"image": "an image", "drawing": "a drawing (.dxf, .svg)"}.get(source, "a saved pattern (.npz)")
                 return self._refuse(f"tread: upload {what} first")
         self.selected_region = None
         return self.edit({"tread": tread, "analysis.probes": ()})
@@ -345,12 +346,17 @@ class AppState(param.Parameterized):
         return True
 
     def upload_tread_image(self, filename, data):
-        """Use an uploaded tread image (or a saved ``.npz`` pattern); on bad bytes the previous tread stays."""
+        """Use an uploaded tread image (a saved ``.npz`` pattern, a ``.dxf`` or ``.svg`` drawing); on bad bytes the
+        previous tread stays."""
+        from core.tread.cad.drawing import is_drawing
+
         if not self._acceptable(filename, data):
             return False
         try:
             if str(filename).lower().endswith(".npz"):
                 tread = TreadDesign.from_saved(filename, data)
+            elif is_drawing(filename):
+                tread = TreadDesign.from_drawing(filename, data, **self.tread.drawing_settings())
             else:
                 tread = TreadDesign.from_image(filename, data, **self.tread.image_settings())
         except TreadexError as exc:
