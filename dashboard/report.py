@@ -88,7 +88,7 @@ def design_parameters(design):
         rows = []
         for f in fields:
             value = getattr(section, f.name)
-            if name == "tread" and f.name in ("pattern", "image", "saved") and value is None:
+            if name == "tread" and f.name in ("pattern", "image", "saved", "drawing") and value is None:
                 continue
             quantity = f.metadata.get("quantity")
             if name == "road" and f.name == "stiffness" and value is None:

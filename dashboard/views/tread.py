@@ -197,7 +197,7 @@ class TreadView(TabView):
     def _summary(self, tread_result, design, units):
         pattern = tread_result.pattern
         tread = design.tread
-        file = tread.image or tread.saved
+        file = tread.image or tread.saved or tread.drawing
         source = ("a library pattern: its own size, band and pitches unless changed in the sidebar"
                   if tread.pattern is not None else f"from file <code>{markdown_text(file.filename)}</code>")
         mm = du.label(units, "small_length")

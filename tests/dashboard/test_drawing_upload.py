@@ -40,6 +40,12 @@ def test_an_uploaded_drawing_becomes_the_tread_with_its_outlines(state):
     across = np.concatenate([ring["across"] for ring in path.data])
     assert across.min() == pytest.approx(0.0, abs=1e-9) and across.max() == pytest.approx(160.0, abs=1e-9)
     hv.render(overlay)  # bokeh draws it
+    from dashboard.report import design_parameters
+    from dashboard.views.tread import TreadView
+
+    assert r"from file <code>pitch\.svg</code>" in TreadView(state)._summary(result, state.design, "SI")
+    rows = dict((k, v) for k, v, _ in design_parameters(state.design)["tread"])
+    assert rows["layers"].startswith("TREAD=contact") and "image" not in rows
     state.tread.source = "library"
     state.tread.source = "drawing"  # back to the upload
     assert state.design.tread == tread
