@@ -209,3 +209,67 @@ def test_outline_rings_are_the_band_s_outlines(files):
     assert sum(contact) == pytest.approx(drawn_contact_area() * MM**2 * 3.0, rel=1e-9)
     last = max(p[:, 0].max() for _, p in rings)  # the L pitch's polygon reaches 27.9 of its 30 mm, scaled by 1.2
     assert last == pytest.approx(result.pattern.circumferential_length - 2.1e-3 * 1.2, rel=1e-12)
+
+
+# --------------------------------------------------------------------------- every entity kind, against closed forms
+def test_dxf_entities_bulges_ellipse_spline_hatch_and_blocks(tmp_path):
+    import ezdxf
+
+    doc = ezdxf.new("R2010")
+    doc.header["$INSUNITS"] = 4
+    space = doc.modelspace()
+    space.add_lwpolyline([(0, 0), (100, 0), (100, -100), (0, -100)], close=True, dxfattribs={"layer": "PITCH"})
+    # a slot: two 10 mm straight sides and two half circles of radius 2 bulging out of the clockwise outline
+    # (bulge -1), 10 × 4 + π·2², as ezdxf's own path of it
+    space.add_lwpolyline([(5, -5, 0, 0, 0), (15, -5, 0, 0, -1), (15, -9, 0, 0, 0), (5, -9, 0, 0, -1)], format="xyseb",
+                         close=True, dxfattribs={"layer": "TREAD"})
+    space.add_ellipse((40, -20), major_axis=(8, 0), ratio=0.5, dxfattribs={"layer": "TREAD"})  # π·8·4
+    hatch = space.add_hatch(dxfattribs={"layer": "TREAD"})
+    hatch.paths.add_polyline_path([(60, -5), (80, -5), (80, -15), (60, -15)], is_closed=True)  # 200
+    angles = np.linspace(0, 2 * np.pi, 33)[:-1]
+    space.add_spline_control_frame([(20 + 6 * np.cos(a), -60 + 6 * np.sin(a)) for a in angles] + [(26, -60)],
+                                   dxfattribs={"layer": "TREAD"})  # a closed fit through a circle: ≈ π·6²
+    block = doc.blocks.new("LUG")
+    block.add_lwpolyline([(0, 0), (6, 0), (6, -3), (0, -3)], close=True)  # layer 0: takes the INSERT's
+    space.add_blockref("LUG", (60, -50), dxfattribs={"layer": "TREAD", "xscale": 2.0})  # 12 × 3
+    space.add_blockref("LUG", (60, -70), dxfattribs={"layer": "TREAD", "rotation": 90})  # 6 × 3, turned
+    path = tmp_path / "entities.dxf"
+    doc.saveas(path)
+    drawn = read_drawing(path)
+    names = {p.entity.split(" #")[0].split(" > ")[-1] for p in drawn.pieces}
+    assert {"LWPOLYLINE", "ELLIPSE", "HATCH", "SPLINE"} <= names
+    assert sum("INSERT" in p.entity and p.layer == "TREAD" for p in drawn.pieces) == 2
+    contact = pitch_outlines(read_drawing(path)).contact
+    parts = sorted(shapely.get_parts(contact), key=lambda p: p.area)
+    areas = sorted([10 * 4 + math.pi * 4, math.pi * 32, 200, math.pi * 36, 36, 18])
+    assert len(parts) == len(areas)
+    for part, area in zip(parts, areas):  # polygons exactly, curves within their chords (0.1 %)
+        assert part.area / MM**2 == pytest.approx(area, rel=1e-9 if area in (200, 36, 18) else 1e-3)
+
+
+def test_svg_transforms_arcs_beziers_and_ellipses(tmp_path):
+    svg = """<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="50mm" viewBox="0 0 200 100">
+<g id="TREAD">
+  <g transform="translate(10,10) scale(2)"><rect id="r" x="0" y="0" width="10" height="5"/></g>
+  <path id="circle" d="M 100 50 A 10 10 0 1 0 120 50 A 10 10 0 1 0 100 50 Z"/>
+  <ellipse id="e" cx="160" cy="30" rx="12" ry="6" transform="rotate(30 160 30)"/>
+  <path id="quarter" d="M 40 80 L 60 80 C 60 91.0457 51.0457 100 40 100 Z"/>
+</g></svg>"""
+    path = tmp_path / "shapes.svg"
+    path.write_text(svg)
+    contact = pitch_outlines(read_drawing(path)).contact
+    unit = 0.5 * MM  # 100 mm over 200 user units
+    parts = sorted(shapely.get_parts(contact), key=lambda p: p.area)
+    # the rect scaled by 2; a circle of arcs; a turned ellipse; a quarter disc drawn as a cubic Bézier
+    expected = sorted([20 * 10, math.pi * 100, math.pi * 72, 0.5 * 20 * 20 + math.pi * 400 / 4 - 20 * 20 / 2])
+    for part, area in zip(parts, expected):
+        assert part.area / unit**2 == pytest.approx(area, rel=1e-3)
+    assert parts[0].area / unit**2 == pytest.approx(200, rel=1e-12)
+
+
+def test_it_is_the_contact_fraction_at_the_threshold(files):
+    low = analyse_tread_drawing(files["mm.dxf"], element_size=1e-3, it_threshold=0.2).drawing
+    high = analyse_tread_drawing(files["mm.dxf"], element_size=1e-3, it_threshold=0.9).drawing
+    np.testing.assert_array_equal(low.IT, low.contact >= 0.2 - 1e-6)
+    np.testing.assert_array_equal(high.IT, high.contact >= 0.9 - 1e-6)
+    assert high.IT.sum() < low.IT.sum()
