@@ -37,6 +37,9 @@ def test_tread_json_reports_the_drawing(drawings):
     assert areas["void"] == pytest.approx(2 * 30 * 6 - 8 * 6 + 4 * 14 + np.pi * 9, rel=1e-3)
     assert areas["contact"] + areas["void"] + areas["rib:0.6"] == pytest.approx(30 * 60, rel=1e-12)
     assert report["circumference_mm"] == pytest.approx(30 * 4.8)
+    status, out, _ = run("tread", drawings["svg"], "--pitch-length-mm", "40", "--pitch-sequence", "SML", "--json")
+    assert status == 0 and json.loads(out)["drawn_pitch_mm"] == pytest.approx([40, 60])
+    assert json.loads(out)["pitch_starts_mm"] == pytest.approx([0, 32, 72])
 
 
 def test_layers_option_and_set_give_the_roles(drawings):
