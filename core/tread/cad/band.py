@@ -86,10 +86,20 @@ def drawing_layout(outlines, pitch_sequence=None, circumference=None, ratios=Non
     return plan_pitches(source_pitches_from(None, None, 1), outlines.length, pitch_sequence, circumference, ratios)
 
 
-def band_edges(edges, layout, pitch_length):
-    """The edges of one pitch placed at every pitch of ``layout``, each scaled along x to its length [m]."""
+#: Peak bytes per placed edge of :func:`band_edges` (the placed copy and the scaled coordinates).
+BYTES_PER_PLACED_EDGE = 96
+
+
+def band_edges(edges, layout, pitch_length, what="drawing"):
+    """The edges of one pitch placed at every pitch of ``layout``, each scaled along x to its length [m].
+
+    Refused before the copies are made when they would exceed the memory budget (:mod:`core.budget`).
+    """
+    from ...budget import check_memory
+
     if edges.size == 0:
         return edges
+    check_memory(what, float(len(edges)) * layout.count, "outline edges around the band", BYTES_PER_PLACED_EDGE)
     lengths = np.asarray(layout.lengths_m, dtype=float)
     starts = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
     scale = lengths / pitch_length
@@ -134,7 +144,8 @@ def drawing_on_grid(outlines, layout, element_size, law, it_threshold):
     what = f"drawing: {outlines.source}"
 
     def fraction(geometry):
-        return cell_areas(band_edges(ring_edges(geometry), layout, outlines.length), (rows, cols), cell, what) / area
+        placed = band_edges(ring_edges(geometry), layout, outlines.length, what)
+        return cell_areas(placed, (rows, cols), cell, what) / area
 
     contact = fraction(outlines.contact)
     T = contact.copy()

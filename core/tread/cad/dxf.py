@@ -2,7 +2,8 @@
 
 LWPOLYLINE and 2-D POLYLINE (their bulges as exact arcs), LINE, ARC, CIRCLE, ELLIPSE and
 SPLINE (ezdxf's own flattening of the entity), HATCH boundary paths
-(:func:`ezdxf.path.from_hatch`) and INSERT (the block's entities, recursively; an entity
+(:func:`ezdxf.path.from_hatch`; their arc edges are ezdxf's cubic Bézier curves, within about
+3e-4 of their radius) and INSERT (the block's entities, recursively; an entity
 on layer ``0`` takes the INSERT's layer, as CAD programs draw it). Curves are flattened
 to :data:`~core.tread.cad.pieces.CHORD_TOLERANCE`. The unit is the header's
 ``$INSUNITS``, or ``unit`` when the file has none.

@@ -148,6 +148,19 @@ def test_more_elements_than_the_memory_budget_are_refused(drawings, monkeypatch)
     assert "element_size" in line and "budget" in line
 
 
+def test_more_outline_edges_than_the_memory_budget_are_refused_before_they_are_placed(drawings, monkeypatch):
+    from core.tread.cad.band import drawing_layout, drawing_on_grid
+    from core.tread.cad.drawing import read_drawing
+    from core.tread.cad.outlines import pitch_outlines
+    from core.tread.rib_factor import rib_factor_law
+
+    outlines = pitch_outlines(read_drawing(drawings["dxf"]))
+    layout = drawing_layout(outlines, "M" * 400)
+    monkeypatch.setenv("TREADEX_MEMORY_MB", "1")
+    with pytest.raises(TreadexError, match=r"drawing: .*pitch.dxf: .* outline edges around the band need"):
+        drawing_on_grid(outlines, layout, 20e-3, rib_factor_law("paper"), 0.5)
+
+
 @pytest.mark.parametrize("name, text", [("bad.dxf", "this is no DXF\n"), ("bad.svg", "<svg><g></svg"),
                                         ("root.svg", "<html/>")])
 def test_a_malformed_file_is_refused(tmp_path, name, text):
