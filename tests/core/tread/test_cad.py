@@ -39,11 +39,13 @@ def test_lattice_rectangles_match_the_supersampled_oracle_within_one_over_n_squa
     """Rectangles whose edges lie on the sample lattice (off the element grid): every fraction within 1/N²."""
     n, cell = 8, (1.0, 1.0)
     rng = np.random.default_rng(3)
-    boxes = [shapely.box(*(sorted(rng.integers(0, 10 * n, 2) / n) + sorted(rng.integers(0, 8 * n, 2) / n))[::1])
-             for _ in range(6)]
-    boxes = [shapely.box(b.bounds[0], b.bounds[1], b.bounds[2] + 1 / n, b.bounds[3] + 1 / n) for b in boxes]
+    boxes = []
+    for _ in range(6):  # corners on the 1/N lattice, at least one sample step wide
+        (x0, x1), (y0, y1) = np.sort(rng.integers(0, 10 * n, 2)) / n, np.sort(rng.integers(0, 8 * n, 2)) / n
+        boxes.append(shapely.box(x0, y0, x1 + 1 / n, y1 + 1 / n))
     geometry = shapely.union_all(boxes)
     fraction = cell_areas(ring_edges(geometry), (10, 8), cell) / 1.0
+    assert ((fraction > 0) & (fraction < 1)).any()  # edges cross elements
     assert np.abs(fraction - supersampled(geometry, (10, 8), cell, n)).max() <= 1 / n**2
 
 
