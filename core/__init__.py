@@ -30,8 +30,8 @@ __version__ = "0.1.0"
 _getattr, __dir__, __all__ = _lazy.attach(
     __name__,
     submodules=["budget", "cache", "cli", "cluster", "contact", "design", "embedded", "errors", "grid", "jobs",
-                "jsonfile", "mechanics", "paper", "pitch", "response", "road", "rolling", "roundoff", "simulation",
-                "spectra", "stages", "sweep", "tread", "units"],
+                "jsonfile", "mechanics", "paper", "pitch", "plotting", "response", "rich", "road", "rolling",
+                "roundoff", "simulation", "spectra", "stages", "sweep", "tread", "units"],
     submod_attrs={
         "design": ["Design", "EmbeddedFile"],
         "simulation": ["Simulation", "simulate"],

@@ -50,6 +50,7 @@ from .. import _checks
 from ..budget import FOOTPRINT_BYTES_PER_ELEMENT
 from ..errors import TreadexError, describe
 from ..grid import GridCoordinates, patch_row_centres
+from ..rich import html_of, text_of
 
 LONGITUDINAL_PROFILES = ("uniform", "parabolic", "power", "half-sine", "trapezoid")
 LATERAL_PROFILES = ("flat", "crowned", "saddle")
@@ -82,6 +83,9 @@ class Footprint(GridCoordinates):
     dx: float  #: element length along the rolling direction [m]
     dy: float  #: element width [m]
     parameters: Mapping = field(default_factory=dict)  #: how G was made (SI values)
+
+    __repr__ = text_of  # a compact summary (core.rich), in a notebook a table
+    _repr_html_ = html_of
 
     def __post_init__(self):
         G = _checks.as_finite_array("G", self.G)

@@ -27,6 +27,7 @@ from pathlib import Path
 from .._settings import canonical_digest
 from ..errors import TreadexError, describe
 from ..jsonfile import parse_json
+from ..rich import html_of, text_of
 from ..rolling.run import TreadCompound
 from .fileformat import FORMAT, MAX_NESTING, MAX_PROJECT_BYTES, VERSION
 from .sections import (
@@ -76,6 +77,9 @@ class Design:
     calculator: CalculatorDesign = field(default_factory=CalculatorDesign)
     belt: BeltDesign = field(default_factory=BeltDesign)
     units: str = "SI"
+
+    __repr__ = text_of  # a compact summary (core.rich), in a notebook a table
+    _repr_html_ = html_of
 
     def __post_init__(self):
         for name, cls in SECTIONS.items():

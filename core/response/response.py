@@ -29,6 +29,7 @@ import scipy.fft
 from ..budget import RESPONSE_BYTES_PER_MODAL_SAMPLE, RESPONSE_BYTES_PER_PATCH_SAMPLE, check_memory
 from ..errors import TreadexError
 from ..grid import patch_coordinates
+from ..rich import html_of, text_of
 from ..spectra import NOMINAL_THIRD_OCTAVE_CENTRES, amplitude_spectrum, third_octave_edges, third_octave_levels
 from .forcing import field_modal_forces, rolled_modal_forces
 from .modes import belt_modes
@@ -69,6 +70,9 @@ class BeltResponse:
     input_power: np.ndarray = None  #: power the patch forces put into the belt at each line [W], (F,)
     dissipated_power: np.ndarray = None  #: power the loss factor dissipates at each line [W], (F,)
     rotation_speed: float = 0.0  #: Ω = V/R of the belt's rotation seen from the patch [rad/s]; 0: not rotating
+
+    __repr__ = text_of  # a compact summary (core.rich), in a notebook a table
+    _repr_html_ = html_of
 
     @property
     def belt(self):

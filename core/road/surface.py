@@ -18,6 +18,7 @@ from .. import _checks
 from ..budget import ROAD_BYTES_PER_ELEMENT
 from ..errors import TreadexError, TreadexWarning
 from ..grid import GridCoordinates
+from ..rich import html_of, text_of
 from .texture import mean_profile_depth, texture_statistics
 
 
@@ -45,6 +46,9 @@ class RoadSurface(GridCoordinates):
     dy: float  #: element width [m]
     parameters: Mapping = field(default_factory=dict)  #: how the road was made
     warnings: tuple = ()  #: approximations made (e.g. a 1-D profile extruded)
+
+    __repr__ = text_of  # a compact summary (core.rich), in a notebook a table
+    _repr_html_ = html_of
 
     def __post_init__(self):
         heights = _checks.as_finite_array("heights", self.heights)

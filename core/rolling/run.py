@@ -20,6 +20,7 @@ from ..contact.zones import edge_bands, lateral_bands, rib_columns
 from ..errors import TextureOverloadError, TreadexError, TreadexWarning
 from ..mechanics.dynamics import rod_natural_frequencies, wave_speed_from_density
 from ..mechanics.section import PLAUSIBLE
+from ..rich import html_of, text_of
 from ..road.halfspace import DEFAULT_POISSON
 from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
 from ..spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
@@ -83,6 +84,9 @@ class RollingRun:
     upper_frequency: float = paper.UPPER_FREQUENCY  #: upper frequency of interest the run was checked against [Hz]
     contact: str = "winkler"  #: the contact model that gave R: "winkler" or "halfspace"
     texture: object = None  #: the half-space R of the road strip (:class:`~core.road.halfspace.HalfspacePressure`)
+
+    __repr__ = text_of  # a compact summary (core.rich), in a notebook a table
+    _repr_html_ = html_of
 
     @property
     def kinematics(self):

@@ -8,6 +8,7 @@ gives an xarray Dataset with the axes as dimensions. :func:`compare` sets two de
 side by side; :func:`campbell` reads the excitation against speed and frequency.
 """
 
+from . import accessor as _accessor  # noqa: F401  (registers dataset.treadex)
 from .axes import Axis, make_axis, parse_axis, parse_values, resolve_path
 from .campbell_diagram import Campbell, campbell, speed_axis
 from .comparison import changed_fields, compare

@@ -28,6 +28,7 @@ import numpy as np
 from .. import _checks
 from ..budget import TREAD_BYTES_PER_BAND_ROW, TREAD_BYTES_PER_PIXEL, check_grid, check_memory
 from ..errors import TreadexError
+from ..rich import html_of, text_of
 from .corrections import apply_strokes, parse_strokes
 from .geometry import auto_crop_box, check_crop, estimate_rotation, turned_shape
 from .geometry import deskew as turn_back
@@ -85,6 +86,9 @@ class TreadImageResult:
     rotation_deg: float = 0.0
     crop_box: tuple = None
     grey: np.ndarray = None
+
+    __repr__ = text_of  # a compact summary (core.rich), in a notebook a table
+    _repr_html_ = html_of
 
     def segmentation(self):
         """The segmentation as JSON values: method, threshold, quality, rotation_deg, crop_box."""
