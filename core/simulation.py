@@ -43,6 +43,7 @@ from ._warnings import captured
 from .cache import RESULTS
 from .design import Design, library_image_digest
 from .errors import TreadexError
+from .rich import html_of, text_of
 from .rolling.kinematics import rolling_kinematics
 from .rolling.run import RollingOptions, road_extent, simulate_rolling
 from .stages import Evaluation, Stage
@@ -82,6 +83,18 @@ class Simulation:
     notes: tuple = ()
     contact_road: object = None
     stages: object = field(default=None, repr=False)
+
+    __repr__ = text_of  # a compact summary (core.rich), in a notebook a table
+    _repr_html_ = html_of
+
+    @property
+    def plot(self):
+        """The simulation's figures, as HoloViews objects (:class:`core.plotting.SimulationPlot`): drawn by the
+        app's figure functions, ``dashboard.figures``, imported when a figure is asked for (core imports no
+        plotting library)."""
+        from .plotting import SimulationPlot
+
+        return SimulationPlot(self)
 
     @property
     def pattern(self):

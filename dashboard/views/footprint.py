@@ -5,23 +5,18 @@ The maps change with every Player step and every new road, so they are
 :class:`~dashboard.live_plot.LivePlot` figures: drawn by HoloViews once, then updated in place.
 """
 
-import holoviews as hv
-import numpy as np
 import panel as pn
 import param
 
 from core.roundoff import relative_error_relation
 
-from .. import plots
-from .. import units as du
+from .. import figures, plots
 from ..live_plot import LivePlot, show_together
 from .base import TabView
 from .contact import ContactView
 
-#: Frame height and largest frame width of the P map and of the G and R maps [px]: the G and R maps sit
-#: side by side in a 1366 px wide window.
-P_HEIGHT, P_WIDTH = 400, 560
-MAP_HEIGHT, MAP_WIDTH = 260, 300
+#: Frame sizes of the maps [px] (see dashboard.figures).
+P_HEIGHT, P_WIDTH, MAP_HEIGHT, MAP_WIDTH = figures.P_HEIGHT, figures.P_WIDTH, figures.MAP_HEIGHT, figures.MAP_WIDTH
 
 
 class FootprintView(TabView):
@@ -87,35 +82,13 @@ class FootprintView(TabView):
             self.step = last
 
     def _p_map(self, run, units, step, fixed_colours):
-        fixed = fixed_colours
-        step = min(step, run.kinematics.steps - 1)
-        frame = du.from_si(units, "pressure", run.result.frame(step))
-        label = du.label(units, "pressure")
-        clim = None
-        if fixed:
-            clim = (0, float(du.from_si(units, "pressure", np.max(run.result.p_avg)) * run.footprint.g_max * 1.2))
-        t = run.result.time[step]
-        image = plots.patch_image(frame, run.footprint.dx, run.footprint.dy, units,
-                                  f"P at step {step} (t = {t * 1e3:.2f} ms), Eq. 7 · tap adds a probe",
-                                  f"P [{label}]", cmap="inferno", clim=clim, height=P_HEIGHT, max_width=P_WIDTH)
-        probes = run.result.setup.probes
-        if probes:
-            n, m = run.footprint.shape
-            x = [du.from_si(units, "small_length", (n / 2 - i - 0.5) * run.footprint.dx) for i, _ in probes]
-            y = [du.from_si(units, "small_length", (j + 0.5 - m / 2) * run.footprint.dy) for _, j in probes]
-            return image * hv.Points((y, x)).opts(color="cyan", size=9, marker="x")
-        return image
+        return figures.pressure(run, units, min(step, run.kinematics.steps - 1), fixed_colours)
 
     def _g_map(self, fp, units):
-        return plots.patch_image(fp.G, fp.dx, fp.dy, units, "G (global distribution, mean 1)", "G [-]",
-                                 height=MAP_HEIGHT, max_width=MAP_WIDTH)
+        return figures.footprint(fp, units)
 
     def _r_map(self, run, units, step):
-        step = min(step, run.kinematics.steps - 1)
-        R = run.result.road_under_patch(step) * run.footprint.mask
-        return plots.patch_image(du.from_si(units, "pressure", R), run.footprint.dx, run.footprint.dy, units,
-                                 f"R (road texture) at step {step}", f"R [{du.label(units, 'pressure')}]",
-                                 cmap="magma", height=MAP_HEIGHT, max_width=MAP_WIDTH)
+        return figures.road(run, units, min(step, run.kinematics.steps - 1))
 
     def _tapped(self, x=None, y=None):
         run = self.run  # as drawn

@@ -9,7 +9,7 @@ import holoviews as hv
 import panel as pn
 import param
 
-from .. import plots
+from .. import figures, plots
 from .base import TabView
 from .zoom import KeptZoom
 
@@ -55,10 +55,11 @@ class HistoryView(TabView):
             self.zones = zones
 
     def _zones(self, run, units, zones):
-        return plots.histories(run, units, zones).opts(hooks=[self._zoom.hook])
+        names = figures.history_names(run)
+        return figures.histories(run, units, [z for z in zones if z in names]).opts(hooks=[self._zoom.hook])
 
     def _global(self, run, units, which):
-        return plots.global_history(run, units, which).opts(hooks=[self._zoom.hook])
+        return figures.global_history(run, units, which).opts(hooks=[self._zoom.hook])
 
     def __panel__(self):
         return self._layout

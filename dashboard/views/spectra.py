@@ -9,14 +9,12 @@ extent on it alone (a window around the pitch tone survives a new load or road):
 """
 
 import holoviews as hv
-import numpy as np
 import panel as pn
 import param
 
 from core import spectra
 
-from .. import plots
-from .. import units as du
+from .. import figures
 from .base import TabView
 from .zoom import KeptZoom
 
@@ -96,38 +94,18 @@ class SpectraView(TabView):
         return self._spectrum(run, units, zone, kind, window, harmonics)
 
     @staticmethod
-    def _signal(run, units, zone):
-        zone = zone if zone in run.result.zone_force else "leading"
-        return zone, du.from_si(units, "force", run.result.zone_force[zone])
+    def _zone(run, zone):
+        return zone if zone in run.result.zone_force else "leading"
 
     def _levels(self, run, units, zone, a_weighted):
-        zone, signal = self._signal(run, units, zone)
-        levels = spectra.third_octave_levels(signal, run.kinematics.time_step, a_weighted=a_weighted,
-                                             unit=du.label(units, "force"))
-        return plots.band_levels_plot(levels, f"1/3-octave levels of zone {zone}").opts(hooks=[self._zoom.hook])
+        zone = self._zone(run, zone)
+        return figures.third_octave(run, units, zone, "A" if a_weighted else "Z").opts(hooks=[self._zoom.hook])
 
     def _spectrum(self, run, units, zone, kind, window, harmonics):
         return self._spectrum_element(run, units, zone, kind, window).opts(hooks=[self._zoom.hook])
 
     def _spectrum_element(self, run, units, zone, kind, window):
-        zone, signal = self._signal(run, units, zone)
-        dt = run.kinematics.time_step
-        label = du.label(units, "force")
-        if kind == "PSD":
-            s = spectra.power_spectral_density(signal, dt, unit=label)
-            return plots.spectrum_plot(s.frequency, s.values, f"PSD [{s.unit}]", f"PSD of zone {zone} (Welch)",
-                                       self.markers(s.frequency[-1]))
-        s = spectra.amplitude_spectrum(signal, dt, window=window, unit=label)
-        if kind == "orders":
-            rotation = run.kinematics.rotation_frequency
-            marks = {k: spectra.frequency_to_order(np.asarray(v), rotation)
-                     for k, v in self.markers(s.frequency[-1]).items()}
-            return plots.spectrum_plot(spectra.frequency_to_order(s.frequency, rotation), s.values,
-                                       f"amplitude [{label}]", f"Order spectrum of zone {zone}", marks,
-                                       xlabel="order [events per revolution]")
-        return plots.spectrum_plot(s.frequency, s.values, f"amplitude [{label}]",
-                                   f"Amplitude spectrum of zone {zone} ({window} window)",
-                                   self.markers(s.frequency[-1]))
+        return figures.spectrum(run, units, self._zone(run, zone), kind, window, self.harmonics)
 
     def _notes(self, run):
         k = run.kinematics

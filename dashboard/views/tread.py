@@ -17,13 +17,13 @@ import param
 from core.tread.corrections import Stroke
 from core.units import MILLIMETRE
 
-from .. import plots
+from .. import figures, plots
 from .. import units as du
 from ..literal import markdown_text
 from .base import TabView
 
 #: Colours of the brush modes (ink and applied strokes).
-BRUSH_COLOURS = {"paint": "#34c759", "erase": "#ff2d55"}
+BRUSH_COLOURS = figures.BRUSH_COLOURS
 
 
 class TreadView(TabView):
@@ -67,10 +67,7 @@ class TreadView(TabView):
             sizing_mode="stretch_width",
         )
 
-    @staticmethod
-    def _window(pattern):
-        """Rows of the band shown in the T and IT maps: a square stretch, or the whole of a shorter band."""
-        return min(pattern.shape[0], int(np.ceil(pattern.width / pattern.dx)))
+    _window = staticmethod(figures.pattern_window)
 
     def _sizes_of(self, tread_result):
         rows, cols = tread_result.pixel_t.shape
@@ -114,22 +111,9 @@ class TreadView(TabView):
                 pane.object = dmap
 
     def _image(self, tread_result, selected_region, units, backdrop, design, x=None, y=None):
-        image = plots.tread_image(tread_result, units, selected_region, backdrop=backdrop)
-        title = hv.Store.lookup_options("bokeh", image, "plot").kwargs["title"]
-        return (image * self._strokes_layer(design, units)).opts(title=title)  # a product drops the title
+        return figures.tread(tread_result, design, units, backdrop=backdrop, selected=selected_region)
 
-    @staticmethod
-    def _strokes_layer(design, units):
-        """The design's strokes as paths, one layer per mode (always both: empty without strokes)."""
-        strokes = () if design is None else design.tread.strokes
-        layers = []
-        for mode, colour in BRUSH_COLOURS.items():
-            paths = [(du.from_si(units, "small_length", np.array([p[1] for p in s.points])),
-                      du.from_si(units, "small_length", np.array([p[0] for p in s.points])))
-                     for s in strokes if s.mode == mode]
-            layers.append(hv.Path([np.column_stack(p) for p in paths], kdims=["across", "along"], label=mode).opts(
-                color=colour, line_width=4, alpha=0.5, show_legend=False))
-        return hv.Overlay(layers)
+    _strokes_layer = staticmethod(figures.strokes_layer)
 
     # ------------------------------------------------------------------ the brush
     def drawn_strokes(self):
@@ -187,12 +171,7 @@ class TreadView(TabView):
         self.state.select_point(along=du.to_si(units, "small_length", y), across=du.to_si(units, "small_length", x))
 
     def _grid(self, tread_result, units, which):
-        pattern = tread_result.pattern
-        window = self._window(pattern)
-        array = (pattern.T if which == "T" else pattern.IT)[:window]
-        title = "T (Eq. 4-7)" if which == "T" else "IT (contact)"
-        return plots.band_image(array, pattern.dx, pattern.dy, units,
-                                f"{title}: first {window} of {pattern.shape[0]} rows", f"{which} [-]", cmap="viridis")
+        return figures.pattern(tread_result, units, which)
 
     def _summary(self, tread_result, design, units):
         pattern = tread_result.pattern
