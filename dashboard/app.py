@@ -19,7 +19,9 @@ import asyncio
 import logging
 
 import panel as pn
+from panel.viewable import Viewer
 
+from core.errors import TreadexError
 from dashboard import plots
 from dashboard.literal import html_text
 from dashboard.sidebar import (
@@ -99,15 +101,18 @@ class Session:
         Library pattern of the first design.
     served : bool
         A served page: the FE section is solved when its tab is first shown.
+    design : core.design.Design, optional
+        The first design (default ``Design()``).
     """
 
-    def __init__(self, pattern=None, served=False):
+    def __init__(self, pattern=None, served=False, design=None):
         from core.cache import RESULTS
 
         before = RESULTS.stats()
         self.served = served
         self.views = {}
-        self.state = AppState(notify=notifier("error"), warn=notifier("warning"), pattern=pattern, batch=self._batch)
+        self.state = AppState(notify=notifier("error"), warn=notifier("warning"), pattern=pattern, design=design,
+                              batch=self._batch)
         after = RESULTS.stats()
         self.cache_use = {"hits": after["hits"] - before["hits"], "misses": after["misses"] - before["misses"]}
         self._slots = {name: pn.Column(sizing_mode="stretch_width") for name in TABS}
@@ -119,6 +124,7 @@ class Session:
         self.status = pn.pane.HTML(pn.bind(lambda revision, error: status_html(state), state.param.revision,
                                            state.param.last_error), sizing_mode="stretch_width", height=44)
         self.solving = SolvingBar(state)  # a half-space design's background solve
+        self.main = [self.status, self.solving, self.tabs]
         self.sidebar = [
             pn.Card(TreadPanel(state), title="Tread", sizing_mode="stretch_width"),
             pn.Card(AnnotationPanel(state), title="Annotations", sizing_mode="stretch_width"),
@@ -169,6 +175,90 @@ class Session:
         return released
 
 
+class Designer(Viewer):
+    """The designer's app as one Panel object: the sidebar beside the status line and the tabs.
+
+    A notebook cell that ends with it shows the app inline; :meth:`template` is the page
+    ``treadex serve`` serves (:func:`create_app`). :attr:`design` is the design in force,
+    after the edits made in its widgets, so the next cell continues from it.
+
+    Parameters
+    ----------
+    design : core.design.Design, optional
+        The first design (default ``Design()``).
+    pattern : str, optional
+        Library pattern of the first design.
+    served : bool
+        A served page (see :class:`Session`).
+    """
+
+    def __init__(self, design=None, pattern=None, served=False, **params):
+        super().__init__(**params)
+        self.session = Session(pattern, served=served, design=design)
+
+    @property
+    def state(self):
+        """The session's :class:`~dashboard.state.AppState`."""
+        return self.session.state
+
+    @property
+    def design(self):
+        """The design in force (SI), with the edits made in the app."""
+        return self.session.state.design
+
+    @property
+    def simulation(self):
+        """The :class:`~core.simulation.Simulation` of :attr:`design`."""
+        return self.session.state.simulation
+
+    def edit(self, changes, value=None):
+        """Change the design as its widgets would (``edit("operating.speed", 25.0)`` or a dict of dotted paths);
+        a refused change raises TreadexError with its one-line message, and the design in force stays."""
+        changes = changes if isinstance(changes, dict) else {changes: value}
+        if not self.session.state.edit(changes):
+            raise TreadexError(self.session.state.last_error)
+        return self.design
+
+    def template(self):
+        """The served page: a BootstrapTemplate with this app's sidebar and main area (no CDN fonts)."""
+        session = self.session
+        template = pn.template.BootstrapTemplate(title=TITLE, sidebar=session.sidebar, main=session.main,
+                                                 sidebar_width=380)
+        template.session, template.state, template.views = session, session.state, session.views
+        return template
+
+    def __panel__(self):
+        if not hasattr(self, "_layout"):
+            self._layout = pn.Row(pn.Column(*self.session.sidebar, width=380),
+                                  pn.Column(*self.session.main, sizing_mode="stretch_width"),
+                                  sizing_mode="stretch_width")
+        return self._layout
+
+
+def designer(design=None, pattern=None):
+    """The designer's app as a Panel object (:class:`Designer`): shown inline where a notebook cell ends with it.
+
+    Loads Panel's notebook extensions and HoloViews' Bokeh backend (once per process).
+    ``designer(d).design`` is the design in force after the user's edits.
+
+    Raises
+    ------
+    TreadexError
+        ``design`` is not a Design, or it cannot be simulated (the one-line message the CLI prints).
+    """
+    from core.design import Design
+    from core.errors import describe
+    from core.simulation import simulate
+
+    if design is not None and not isinstance(design, Design):
+        raise TreadexError(f"design: expected a Design, got {describe(design)}")
+    if design is not None:
+        simulate(design, warn=False)  # a bad design raises here, not in a widget (the result is cached)
+    pn.extension("tabulator", notifications=True, throttled=True)
+    configure_plots()
+    return Designer(design=design, pattern=pattern)
+
+
 def create_app(pattern=None):
     """One session's page in a BootstrapTemplate (no CDN fonts).
 
@@ -177,16 +267,11 @@ def create_app(pattern=None):
     loading note, and the session is built when the page has loaded in a browser.
     The template carries ``state`` and ``views`` (None until built) and ``session``.
     """
-    pn.extension("tabulator", notifications=True, throttled=True)
-    configure_plots()
     doc = pn.state.curdoc
     if doc is None or doc.session_context is None:
-        session = Session(pattern)
-        template = pn.template.BootstrapTemplate(title=TITLE, sidebar=session.sidebar,
-                                                 main=[session.status, session.solving, session.tabs],
-                                                 sidebar_width=380)
-        template.session, template.state, template.views = session, session.state, session.views
-        return template
+        return designer(pattern=pattern).template()
+    pn.extension("tabulator", notifications=True, throttled=True)
+    configure_plots()
     if log.level == logging.NOTSET:  # `panel serve` sets the level of Bokeh's logger only
         log.setLevel(logging.INFO)
     sidebar = pn.Column(sizing_mode="stretch_width")
@@ -203,10 +288,10 @@ def create_app(pattern=None):
         async with pn.state.cache.setdefault(BUILD_LOCK, asyncio.Lock()):
             if ended:  # the page went away while it waited
                 return
-            session = Session(pattern, served=True)
+            session = Designer(pattern=pattern, served=True).session
             with pn.io.hold(freeze=True):  # one message and one walk of the model graph for the whole page
                 sidebar.objects = session.sidebar
-                main.objects = [session.status, session.solving, session.tabs]
+                main.objects = session.main
             template.session, template.state, template.views = session, session.state, session.views
             log.info("session %s built: cache hits %d, misses %d", id(doc), session.cache_use["hits"],
                      session.cache_use["misses"])

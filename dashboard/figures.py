@@ -217,11 +217,11 @@ def third_octave(run, units="SI", zone="leading", weighting="A"):
 # --------------------------------------------------------------------------- the Tire response and Sweep tabs
 def response(response, units=None, which=None):
     """The belt response's figures of the Tire response tab: one (``which``) or all five in a layout."""
-    from .views import response as view  # the tab's own figure functions
+    from .views.response import dispersion_plot, excitation_plot, levels_plot, spindle_plot, velocity_plot
 
     ready()
-    functions = {"dispersion": view.dispersion_plot, "excitation": view.excitation_plot,
-                 "velocity": view.velocity_plot, "levels": view.levels_plot, "spindle": view.spindle_plot}
+    functions = {"dispersion": dispersion_plot, "excitation": excitation_plot, "velocity": velocity_plot,
+                 "levels": levels_plot, "spindle": spindle_plot}
     if which is None:
         return hv.Layout([functions[name](response) for name in RESPONSE_FIGURES]).cols(2)
     if which not in functions:

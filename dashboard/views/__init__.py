@@ -14,6 +14,9 @@ from .compare import CompareView
 from .dynamics import DynamicsView
 from .footprint import FootprintView
 from .histories import HistoryView
+
+# the tabs of one simulation, inline (these names shadow the modules of the same names: dashboard.views.inline)
+from .inline import dynamics, footprint, histories, mechanics, pitches, report, response, spectra, sweep, tread
 from .mechanics import MechanicsView
 from .pitch import PitchView
 from .regions import RegionTable
@@ -27,4 +30,5 @@ from .tread import TreadView
 
 __all__ = ["CompareView", "DynamicsView", "FootprintView", "HistoryView", "MechanicsView", "PitchView", "RegionTable",
            "ReportView", "ResponseView", "SolvingBar", "SpectraView", "SweepView", "TabView", "TreadView",
-           "status_html"]
+           "status_html", "dynamics", "footprint", "histories", "mechanics", "pitches", "report", "response", "spectra",
+           "sweep", "tread"]

@@ -140,12 +140,12 @@ def test_a_plain_script_saves_a_figure(tmp_path):
 
 
 def test_the_response_figures_are_the_tabs(state):
-    from dashboard.views import response as tab
+    from dashboard.views.response import dispersion_plot, spindle_plot
 
     response = state.simulation.response
     layout = state.simulation.plot.response()
     assert len(layout) == 5
-    assert_same_figure(layout[0], tab.dispersion_plot(response))
-    assert_same_figure(state.simulation.plot.response("spindle"), tab.spindle_plot(response))
+    assert_same_figure(layout[0], dispersion_plot(response))
+    assert_same_figure(state.simulation.plot.response("spindle"), spindle_plot(response))
     with pytest.raises(TreadexError, match=r"^which: expected one of dispersion, "):
         state.simulation.plot.response("noise")

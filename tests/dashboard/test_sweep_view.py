@@ -4,6 +4,8 @@ failed points, Cancel, the dataset download, bad input refused with the last res
 Every sweep runs at 2 mm elements (a roll costs some 0.3 s) and in this process (*Workers* 1).
 """
 
+import importlib
+
 import holoviews as hv
 import numpy as np
 import pytest
@@ -11,8 +13,9 @@ import pytest
 from core.errors import TreadexWarning
 from core.simulation import simulate
 from core.sweep import read_dataset
-from dashboard.views import sweep as sweep_module
 from dashboard.views.sweep import HARMONICS, SweepView
+
+sweep_module = importlib.import_module("dashboard.views.sweep")  # dashboard.views.sweep: the inline tab's function
 
 
 @pytest.fixture
