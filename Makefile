@@ -3,7 +3,7 @@ VENV   := .venv
 PYTHON := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: test serve venv chromium
+.PHONY: test serve notebook venv chromium
 
 # The linter first (ruff, configured in pyproject.toml); then the suite without a browser on both cores (a file's
 # tests stay on one worker: its fixtures are shared), then the browser tests alone: they measure a served app, and
@@ -16,6 +16,11 @@ test: venv chromium
 # The designer's app on http://127.0.0.1:5006 (opens a browser where there is one).
 serve: venv
 	$(VENV)/bin/treadex serve --port 5006
+
+# JupyterLab on http://127.0.0.1:8888 on the example notebooks (docs/notebook.md), in this venv's kernel.
+notebook: venv
+	$(PYTHON) -m pip install --quiet -c constraints.txt -e '.[notebook]'
+	$(PYTHON) -m jupyter lab --ip 127.0.0.1 --notebook-dir docs/notebooks
 
 venv: $(STAMP)
 

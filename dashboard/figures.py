@@ -29,8 +29,11 @@ RESPONSE_FIGURES = ("dispersion", "excitation", "velocity", "levels", "spindle")
 
 
 def ready():
-    """Load HoloViews' Bokeh backend unless a backend is loaded (a script, a notebook: not the app, which has)."""
-    if not hv.Store.renderers or hv.Store.current_backend != "bokeh":
+    """:func:`dashboard.plots.configure` unless this process has it (a script, a notebook: the app has)."""
+    import bokeh.core.validation.check as check
+    from bokeh.core.validation.warnings import FIXED_SIZING_MODE
+
+    if hv.Store.current_backend != "bokeh" or not hv.Store.renderers or FIXED_SIZING_MODE not in check.__silencers__:
         plots.configure()
 
 
