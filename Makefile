@@ -20,7 +20,7 @@ serve: venv
 # JupyterLab on http://127.0.0.1:8888 on the example notebooks (docs/notebook.md), in this venv's kernel.
 notebook: venv
 	$(PYTHON) -m pip install --quiet -c constraints.txt -e '.[notebook]'
-	$(PYTHON) -m jupyter lab --ip 127.0.0.1 --notebook-dir docs/notebooks
+	$(PYTHON) -m jupyter lab --ip 127.0.0.1 --notebook-dir docs/notebooks $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
 venv: $(STAMP)
 

@@ -254,7 +254,7 @@ def designer(design=None, pattern=None):
         raise TreadexError(f"design: expected a Design, got {describe(design)}")
     if design is not None:
         simulate(design, warn=False)  # a bad design raises here, not in a widget (the result is cached)
-    pn.extension("tabulator", notifications=True, throttled=True)
+    pn.extension("tabulator", notifications=True, throttled=True, inline=True)  # no CDN: the notebook works offline
     configure_plots()
     return Designer(design=design, pattern=pattern)
 

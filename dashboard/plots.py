@@ -47,7 +47,7 @@ def configure():
     import bokeh.core.validation
     from bokeh.core.validation.warnings import FIXED_SIZING_MODE
 
-    hv.extension("bokeh", logo=False)
+    hv.extension("bokeh", logo=False, inline=True)  # in a notebook: BokehJS from this machine, not a CDN
     bokeh.core.validation.silence(FIXED_SIZING_MODE, True)
     hv.opts.defaults(*(getattr(hv.opts, kind)(fontsize={"title": TITLE_SIZE})
                        for kind in ("Overlay", "Image", "QuadMesh", "Curve", "Bars", "Points", "Scatter", "Spikes",

@@ -31,7 +31,7 @@ def _view(cls, simulation, **params):
         raise TreadexError(f"simulation: expected a Simulation (core.simulate(design)), got {describe(simulation)}")
     import panel as pn
 
-    pn.extension("tabulator", throttled=True)
+    pn.extension("tabulator", throttled=True, inline=True)  # no CDN: the notebook works offline
     configure_plots()
     return cls(AppState(design=simulation.design), **params)
 
