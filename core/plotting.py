@@ -76,6 +76,10 @@ class SimulationPlot:
         """Force histories of zones, ribs and probes (``"probe i,j"``) against time (the Histories tab)."""
         return self._draw("histories", self._simulation.run, units=units, zones=list(zones))
 
+    def global_history(self, which="p_avg", units=None):
+        """P_avg (Eq. 8), the centre of pressure ("cop") or the moments ("moments") against time (the Histories tab)."""
+        return self._draw("global_history", self._simulation.run, units=units, which=which)
+
     def spectrum(self, zone="leading", kind="amplitude", window="hann", harmonics=5, units=None):
         """A zone force's spectrum: ``kind`` "amplitude", "psd" or "orders", with the pitch and limit markers
         (the Spectra tab)."""

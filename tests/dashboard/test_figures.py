@@ -81,6 +81,13 @@ def test_the_histories_tab_draws_the_accessors_histories(state):
     assert_same_figure(frame(dmap), state.simulation.plot.histories(zones=["leading", "probe 5,6"]))
 
 
+@pytest.mark.parametrize("which", ["p_avg", "cop", "moments"])
+def test_the_histories_tab_draws_the_accessors_global_histories(state, which):
+    view = HistoryView(state)
+    dmap = view._layout[2 + ["p_avg", "cop", "moments"].index(which)].object
+    assert_same_figure(frame(dmap), state.simulation.plot.global_history(which))
+
+
 def test_the_footprint_tab_draws_the_accessors_maps(state):
     view = FootprintView(state)
     view.step = 7  # the maps are drawn in place (live_plot) from the elements of these functions
