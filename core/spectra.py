@@ -7,6 +7,12 @@ amplitude ``a`` whose frequency falls on a spectral line shows a peak of ``a``
 peak is lower (scalloping: up to 36 % for the rectangular window, 15 % for Hann,
 0.1 % for the flat-top window).
 
+A periodic record (whole periods of its signal, as a run of whole revolutions is
+of the tread's excitation) has every tone on a line: analysed with the rectangular
+window its values are the record's Fourier amplitudes 2|X_k|/N, exact, and a window
+would only smear each line over its neighbours. A record that is not periodic keeps
+a window (Hann by default) against leakage.
+
 References
 ----------
 .. [1] IEC 61260-1:2014, Electroacoustics — Octave-band and fractional-octave-band filters.
@@ -46,8 +52,9 @@ class Spectrum:
     frequency: np.ndarray  #: [Hz]
     values: np.ndarray  #: amplitude [unit] or PSD [unit²/Hz]
     kind: str  #: "amplitude" or "psd"
-    window: str
+    window: str  #: the scipy window used ("boxcar": rectangular)
     unit: str = ""
+    periodic: bool = False  #: a periodic record, rectangular window: ``values`` are its Fourier amplitudes 2|X_k|/N
 
     @property
     def resolution(self):
@@ -55,12 +62,16 @@ class Spectrum:
         return float(self.frequency[1] - self.frequency[0])
 
 
-def amplitude_spectrum(signal, time_step, window="hann", detrend=True, unit=""):
+#: Names scipy gives the rectangular window; :func:`amplitude_spectrum` records it as "boxcar".
+RECTANGULAR = ("boxcar", "box", "ones", "rect", "rectangular")
+
+
+def amplitude_spectrum(signal, time_step, window=None, detrend=True, unit="", periodic=False):
     """One-sided amplitude spectrum of a history, scaled to sinusoid amplitude.
 
     ``A_k = c_k·|X_k| / Σw``, with ``X = rfft(w·x)``, ``c_k = 2`` except at DC and
     Nyquist (``c_k = 1``). A sinusoid ``a·sin(2π f t)`` with ``f`` on a line gives
-    ``A = a`` at ``f``.
+    ``A = a`` at ``f``. With the rectangular window ``Σw = N``: ``A_k = 2|X_k|/N``.
 
     Parameters
     ----------
@@ -68,17 +79,21 @@ def amplitude_spectrum(signal, time_step, window="hann", detrend=True, unit=""):
         History x(t) [unit], uniformly sampled.
     time_step : float
         Sampling step dt [s].
-    window : str, default "hann"
-        Any window name of :func:`scipy.signal.get_window` ("boxcar", "hann", "flattop", ...).
+    window : str, optional
+        Any window name of :func:`scipy.signal.get_window` ("boxcar", "hann", "flattop", ...);
+        default the rectangular window ("boxcar") for a periodic record, Hann otherwise.
     detrend : bool, default True
         Remove the mean first, so the DC line does not leak into low frequencies.
     unit : str
         Unit label of the history, carried into the result.
+    periodic : bool, default False
+        The record is whole periods of its signal: its lines are exact with the
+        rectangular window, the only window it takes (a TreadexError for another).
 
     Returns
     -------
     Spectrum
-        Frequencies [Hz] and amplitudes [unit].
+        Frequencies [Hz] and amplitudes [unit]; ``periodic`` and ``window`` say how.
 
     Examples
     --------
@@ -89,18 +104,27 @@ def amplitude_spectrum(signal, time_step, window="hann", detrend=True, unit=""):
     (50.0, 3.0)
     """
     x, dt = _history("signal", signal, time_step)
+    if window is None:
+        window = "boxcar" if periodic else "hann"
+    rectangular = isinstance(window, str) and window.lower() in RECTANGULAR
+    if periodic and not rectangular:
+        raise TreadexError(f"window: a periodic record's lines are exact with the rectangular window (boxcar), "
+                           f"got {window!r}; analyse it with periodic=False to window it")
     if detrend:
         x = x - x.mean()
-    import scipy.signal  # here: it takes half a second to import, and the command line seldom needs it
+    if rectangular:
+        spectrum, window = np.abs(scipy.fft.rfft(x)) / x.size, "boxcar"
+    else:
+        from scipy.signal import get_window  # here: half a second to import, and the command line seldom needs it
 
-    try:
-        w = scipy.signal.get_window(window, x.size, fftbins=True)
-    except ValueError as exc:
-        raise TreadexError(f"window: {window!r} is not a scipy window ({exc})") from None
-    spectrum = np.abs(scipy.fft.rfft(w * x)) / w.sum()
-    spectrum[1 : (x.size + 1) // 2] *= 2.0  # one-sided: fold the negative frequencies
+        try:
+            w = get_window(window, x.size, fftbins=True)
+        except ValueError as exc:
+            raise TreadexError(f"window: {window!r} is not a scipy window ({exc})") from None
+        spectrum = np.abs(scipy.fft.rfft(w * x)) / w.sum()
+    spectrum[1 : (x.size + 1) // 2] *= 2.0  # one-sided: fold the negative frequencies (not DC, not Nyquist)
     frequency = scipy.fft.rfftfreq(x.size, dt)
-    return Spectrum(frequency, spectrum, "amplitude", str(window), unit)
+    return Spectrum(frequency, spectrum, "amplitude", str(window), unit, bool(periodic))
 
 
 def power_spectral_density(signal, time_step, segment_length=None, window="hann", unit=""):

@@ -124,7 +124,7 @@ def spectral_lines(simulation):
     else:
         dominant = (f"Dominant line (leading zone): {peak.frequency:.6g} Hz, amplitude "
                     f"{du.from_si(units, 'force', peak.amplitude):.4g} {force}.")
-    return pitch, dominant
+    return pitch, dominant, f"Spectra: {run.spectrum_note}."
 
 
 def validation_notes(simulation):
@@ -295,13 +295,14 @@ def build_report(simulation, title="treadex report", baseline=None):
     parts.append(pn.pane.HoloViews(plots.global_histories(run, units).opts(
         hv.opts.Curve(responsive=False, width=900, height=220))))
     leading = du.from_si(units, "force", run.result.zone_force["leading"])
-    s = spectra.amplitude_spectrum(leading, run.kinematics.time_step, unit=force)
+    s = spectra.amplitude_spectrum(leading, run.kinematics.time_step, unit=force, periodic=run.periodic)
     marks = {"pitch harmonics": spectra.harmonic_markers(run.pitch_frequency, s.frequency[-1], 5)
              if run.pitch_frequency < s.frequency[-1] else [],
              "tread natural frequency (quasi-static limit)": [run.tread_natural_frequency],
              "Nyquist": [run.kinematics.nyquist]}
-    pitch, dominant = spectral_lines(simulation)
-    parts.append(pn.pane.HTML(f"<h2>Spectra</h2><p>{html_text(pitch)}<br>{html_text(dominant)}</p>"))
+    pitch, dominant, window = spectral_lines(simulation)
+    parts.append(pn.pane.HTML(f"<h2>Spectra</h2><p>{html_text(pitch)}<br>{html_text(dominant)}<br>"
+                              f"{html_text(window)}</p>"))
     # a constant force (a slick on a smooth road) has an all-zero spectrum: no log axis for it
     flat = not np.any(s.values[1:] > 0)
     parts.append(pn.pane.HoloViews(plots.spectrum_plot(s.frequency, s.values, f"amplitude [{force}]",

@@ -55,6 +55,6 @@ def run(args):
     absent = "" if not missing else ", missing " + ", ".join(missing)
     print(f"wrote {args.out} ({size / 1e6:.2f} MB, self-contained{absent})")
     print(f"{describe_lines(spectral_lines(run_, units), units.label('force'))}; {run_.kinematics.steps} steps, "
-          f"equilibrium error {relative_error_text(run_.result.equilibrium_error)}")
+          f"{run_.spectrum_window} window, equilibrium error {relative_error_text(run_.result.equilibrium_error)}")
     print(f"design key {simulation.design.key}")
     return 0

@@ -107,6 +107,8 @@ def spectral_lines(run, force):
     """The leading zone's dominant line and pitch tone as JSON values (``force``: the display unit system)."""
     peak, tone = run.dominant_peak("leading"), run.pitch_tone("leading")
     return {
+        "periodic": run.periodic,
+        "spectrum_window": run.spectrum_window,
         "dominant_frequency_hz": peak.frequency,
         "dominant_amplitude": force.from_si("force", peak.amplitude),
         "dominant_reason": peak.reason or None,
@@ -196,6 +198,7 @@ def run(args):
               f"{roll.footprint.shape[1]} elements\n")
     out.write(f"Nyquist {kin.nyquist:.6g} Hz, resolution {kin.frequency_resolution:.4g} Hz, "
               f"rotation {kin.rotation_frequency:.4g} Hz\n")
+    out.write(f"spectra: {roll.spectrum_note}\n")
     out.write(f"pitch: {roll.tread.pitch_count} pitches, {roll.pitch_frequency:.6g} Hz; "
               f"{describe_lines(lines, force)}\n")
     out.write(f"tread natural frequency {roll.tread_natural_frequency:.6g} Hz: the method is quasi-static below it\n")

@@ -98,9 +98,41 @@ class RollingRun:
         """Quasi-static limit C/(4h) [Hz]."""
         return self.compound.natural_frequency
 
-    def spectrum(self, zone="leading", window="hann", max_frequency=None):
-        """Amplitude spectrum of a zone force history [N].
+    @property
+    def periodic(self):
+        """Whether the run is whole revolutions: the steps a multiple of the tread band's rows.
 
+        Such a run is whole periods of the tread's excitation (the road's part is random and
+        has no lines), so its spectra are analysed with the rectangular window and their
+        lines are the histories' Fourier amplitudes 2|X_k|/N.
+        """
+        return self.kinematics.steps % self.tread.shape[0] == 0
+
+    @property
+    def revolutions(self):
+        """Wheel revolutions of the run: steps / tread band rows [-]."""
+        return self.kinematics.steps / self.tread.shape[0]
+
+    @property
+    def spectrum_window(self):
+        """The window of the run's spectra: "boxcar" (rectangular) when :attr:`periodic`, else "hann"."""
+        return "boxcar" if self.periodic else "hann"
+
+    @property
+    def spectrum_note(self):
+        """Which window the run's spectra take and why, in words (what the CLI, the report and the app say)."""
+        if self.periodic:
+            plural = "" if self.revolutions == 1 else "s"
+            return (f"{self.revolutions:g} whole revolution{plural}, rectangular window: "
+                    "the lines are the histories' Fourier amplitudes")
+        return f"{self.spectrum_window} window ({self.revolutions:.4g} revolutions, not a whole number)"
+
+    def spectrum(self, zone="leading", window=None, max_frequency=None):
+        """Amplitude spectrum of a zone force history [N] (:func:`core.spectra.amplitude_spectrum`).
+
+        A run of whole revolutions (:attr:`periodic`) is analysed with the rectangular
+        window, its exact lines; another with ``window`` (default Hann). A window other
+        than the rectangular one on a periodic run is a TreadexError.
         A :class:`~core.errors.TreadexWarning` is issued when ``max_frequency`` [Hz],
         the top of the band asked for, lies above the quasi-static limit.
         """
@@ -108,7 +140,8 @@ class RollingRun:
             check_quasi_static(max_frequency, self.tread_natural_frequency)
         if zone not in self.result.zone_force:
             raise TreadexError(f"zone: {zone!r} is not one of {sorted(self.result.zone_force)}")
-        return amplitude_spectrum(self.result.zone_force[zone], self.kinematics.time_step, window=window, unit="N")
+        return amplitude_spectrum(self.result.zone_force[zone], self.kinematics.time_step,
+                                  window=window or self.spectrum_window, unit="N", periodic=self.periodic)
 
     def at_speed(self, speed):
         """The same run at another rolling speed: same steps and forces, a new time axis.
@@ -164,8 +197,11 @@ class RollingRun:
     def pitch_tone(self, zone="leading"):
         """The zone's spectrum at the pitch-passing frequency: its own line and amplitude.
 
-        The amplitude is the largest of the line nearest the pitch frequency and its
-        two neighbours (the Hann window spreads a tone over three lines).
+        In a run of whole revolutions (:attr:`periodic`) the pitch frequency (pitch
+        count × revolutions lines up) is a line of the spectrum, and its amplitude is
+        that line's Fourier amplitude. Otherwise the amplitude is the largest of the
+        line nearest the pitch frequency and its two neighbours (the Hann window
+        spreads a tone over three lines).
 
         Returns
         -------
@@ -185,7 +221,8 @@ class RollingRun:
                                            f"{k.frequency_resolution:.4g} Hz of the run")
         s = self.spectrum(zone)
         line = int(round(pitch / s.resolution))
-        window = slice(max(1, line - 1), min(s.values.size, line + 2))
+        spread = 0 if s.periodic else 1
+        window = slice(max(1, line - spread), min(s.values.size, line + spread + 1))
         best = window.start + int(np.argmax(s.values[window]))
         if s.values[1:].max() <= FLAT_SPECTRUM * self.result.setup.load:
             return SpectralPeak(None, float(s.values[best]),

@@ -189,7 +189,8 @@ class PitchView(TabView):
                 run = sim.run
                 signal = du.from_si(units, "force", run.result.zone_force["leading"])
                 if which == "spectrum":
-                    spectrum = spectra.amplitude_spectrum(signal, run.kinematics.time_step, unit=force)
+                    spectrum = spectra.amplitude_spectrum(signal, run.kinematics.time_step, unit=force,
+                                                           periodic=run.periodic)
                     keep = spectrum.frequency > 0
                     x, y = spectrum.frequency[keep], spectrum.values[keep]
                 else:

@@ -145,3 +145,30 @@ def test_a_weighting_poles_are_the_standards_exact_values():
     assert spectra.A_WEIGHTING_POLES == pytest.approx((20.598997, 107.65265, 737.86223, 12194.217), rel=1e-7)
     assert spectra.a_weighting(1000.0) == 0.0
     assert 20 * np.log10(spectra._a_response(1000.0**2)) == pytest.approx(-2.000, abs=5e-4)
+
+
+@given(n=st.integers(2, 300), seed=st.integers(0, 2**16))
+def test_a_periodic_record_gives_its_fourier_amplitudes_dc_and_nyquist_once(n, seed):
+    x = np.random.default_rng(seed).normal(size=n) + 3.0
+    s = spectra.amplitude_spectrum(x, DT, periodic=True, detrend=False)
+    expected = 2 * np.abs(np.fft.rfft(x)) / n
+    expected[0] /= 2  # DC: the mean, not folded
+    if n % 2 == 0:
+        expected[-1] /= 2  # Nyquist: its own mirror, not folded
+    np.testing.assert_allclose(s.values, expected, rtol=1e-12, atol=1e-12 * np.abs(x).max())
+    assert s.periodic and s.window == "boxcar"
+
+
+def test_dc_and_nyquist_lines_read_their_amplitudes():
+    n = 64
+    alternating = 2.5 * np.cos(np.pi * np.arange(n))  # a cosine at Nyquist
+    s = spectra.amplitude_spectrum(alternating + 7.0, DT, periodic=True, detrend=False)
+    assert s.values[-1] == pytest.approx(2.5, rel=1e-12) and s.values[0] == pytest.approx(7.0, rel=1e-12)
+
+
+def test_a_record_not_periodic_keeps_hann_and_a_periodic_one_only_takes_the_rectangular_window():
+    assert spectra.amplitude_spectrum(sine(1.0, 500.0), DT).window == "hann"
+    assert not spectra.amplitude_spectrum(sine(1.0, 500.0), DT).periodic
+    assert spectra.amplitude_spectrum(sine(1.0, 500.0), DT, window="rectangular", periodic=True).window == "boxcar"
+    with pytest.raises(TreadexError, match="window: a periodic record's lines are exact with the rectangular window"):
+        spectra.amplitude_spectrum(sine(1.0, 500.0), DT, window="flattop", periodic=True)
