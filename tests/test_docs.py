@@ -387,7 +387,7 @@ def test_the_spectrum_figure_draws_the_run_and_its_markers():
     spectrum = run.spectrum("leading")
     np.testing.assert_array_equal(line.data_source.data["x"], spectrum.frequency[1:])
     assert plot.title.text.startswith("summer-4rib, 4 kN, 80 km/h, random road MPD 0.8 mm")
-    assert any("quasi-static" in note for note in simulation.notes)  # Design()'s 2,500 Hz band is above 1,833 Hz
+    assert not any("quasi-static" in note for note in simulation.notes)  # Design()'s band is not set: no warning
 
 
 def _figures_module():

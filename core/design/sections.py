@@ -450,11 +450,17 @@ class AnalysisDesign(Section):
     ribs: bool = setting(True, kind=bool, label="Rib zones", app="advanced", form="operating",
                          doc="One zone per rib between circumferential grooves.")
     probes: tuple = setting((), kind="probes", doc="Patch elements (row, column) whose force is followed.")
-    upper_frequency: float = setting(paper.UPPER_FREQUENCY, "Hz", low=0.0, low_open=True, high=MAX_FREQUENCY,
+    upper_frequency: float = setting(None, "Hz", low=0.0, low_open=True, high=MAX_FREQUENCY, optional=True,
                                      soft=(500.0, 10000.0), step=100.0, label="Upper frequency", cli="fmax",
-                                     app="advanced", form="operating",
-                                     doc="Upper frequency of interest: the run warns when Nyquist or the quasi-static "
-                                         "limit lies below it.")
+                                     app="advanced", form="operating", shown=paper.UPPER_FREQUENCY,
+                                     doc="Upper frequency of interest (None: the paper's 2.5 kHz): the run warns when "
+                                         "Nyquist lies below it and, when it is set, when it lies above the "
+                                         "quasi-static limit C/(4h).")
+
+    @property
+    def top_frequency(self):
+        """The upper frequency of interest in use [Hz]: the one set, else the paper's 2.5 kHz."""
+        return paper.UPPER_FREQUENCY if self.upper_frequency is None else self.upper_frequency
 
 
 @dataclass(frozen=True)

@@ -22,7 +22,14 @@ from ..mechanics.dynamics import rod_natural_frequencies, wave_speed_from_densit
 from ..mechanics.section import PLAUSIBLE
 from ..road.halfspace import DEFAULT_POISSON
 from ..road.pressure import DEFAULT_PERCENTILE, bedding_stiffness, reference_height, texture_pressure
-from ..spectra import amplitude_spectrum, check_quasi_static, pitch_frequency
+from ..spectra import (
+    NOMINAL_THIRD_OCTAVE_CENTRES,
+    amplitude_spectrum,
+    check_quasi_static,
+    pitch_frequency,
+    third_octave_edges,
+    third_octave_levels,
+)
 from .engine import RollingInput, roll
 from .kinematics import RollingKinematics, check_nyquist, rolling_kinematics
 
@@ -60,7 +67,7 @@ class RollingOptions:
     masks: dict = field(default_factory=dict)  #: user zones: name → (n, m) bool mask
     probes: tuple = ()  #: (row, column) patch elements to follow
     start_row: int = 0  #: tread row at the leading edge at t = 0
-    upper_frequency: float = paper.UPPER_FREQUENCY  #: upper frequency of interest [Hz]
+    upper_frequency: float = None  #: upper frequency of interest [Hz]; None: the paper's 2.5 kHz, not checked
     stiffness: float = None  #: bedding stiffness k [Pa/m]; default E/h of the compound
     reference_percentile: float = DEFAULT_PERCENTILE  #: h_ref percentile of the heights under the patch [%]
     contact: str = "winkler"  #: how the heights become R: "winkler" or "halfspace"
@@ -81,6 +88,7 @@ class RollingRun:
     lateral_offset: int  #: tread columns left of the patch (centring) [-]
     warnings: tuple = ()  #: what the run warned about (Nyquist, quasi-static limit)
     upper_frequency: float = paper.UPPER_FREQUENCY  #: upper frequency of interest the run was checked against [Hz]
+    upper_frequency_set: bool = False  #: the upper frequency was given: checked against the quasi-static limit too
     contact: str = "winkler"  #: the contact model that gave R: "winkler" or "halfspace"
     texture: object = None  #: the half-space R of the road strip (:class:`~core.road.halfspace.HalfspacePressure`)
 
@@ -165,30 +173,66 @@ class RollingRun:
         old = self.kinematics
         kinematics = RollingKinematics(_checks.positive_scalar("speed", speed, "m/s"), old.element_length,
                                        old.circumference, old.steps, old.patch_rows)
-        caught = _sampling_warnings(kinematics, self.upper_frequency, self.compound)
+        caught = _sampling_warnings(kinematics, self.upper_frequency, self.compound, self.upper_frequency_set)
         result = dataclasses.replace(self.result, kinematics=kinematics)
         if "equilibrium_error" in vars(self.result):  # already checked: the frames do not depend on the speed
             vars(result)["equilibrium_error"] = self.result.equilibrium_error
         return dataclasses.replace(self, result=result, warnings=caught)
 
-    def dominant_peak(self, zone="leading"):
+    def dominant_peak(self, zone="leading", max_frequency=None):
         """The largest non-DC line of a zone's amplitude spectrum, or none if the force is constant.
 
         A force that does not change over the run (a slick on a smooth road) has a
         flat, all-zero spectrum: its argmax means nothing, so no frequency is
         reported and :attr:`SpectralPeak.reason` says why.
 
+        Parameters
+        ----------
+        zone : str
+            A zone of the run.
+        max_frequency : float, optional
+            Search the lines up to this frequency [Hz] only (default: up to Nyquist). A
+            :class:`~core.errors.TreadexWarning` when it lies above the quasi-static limit.
+
         Returns
         -------
         SpectralPeak
         """
-        s = self.spectrum(zone)
-        values = s.values[1:]
+        s = self.spectrum(zone, max_frequency=max_frequency)
+        top = s.frequency.size if max_frequency is None else int(np.searchsorted(s.frequency, max_frequency, "right"))
+        values = s.values[1:max(top, 2)]
         k = int(np.argmax(values))
         if values[k] <= FLAT_SPECTRUM * self.result.setup.load:
             return SpectralPeak(None, float(values[k]),
                                 f"the {zone} zone's force is constant over the run: its spectrum is flat")
         return SpectralPeak(float(s.frequency[1 + k]), float(values[k]))
+
+    def band_levels(self, zone="leading", centres=None, a_weighted=False):
+        """1/3-octave levels of a zone force [dB re 1 N] (:func:`core.spectra.third_octave_levels`).
+
+        Parameters
+        ----------
+        zone : str
+            A zone of the run.
+        centres : sequence of float, optional
+            IEC 61260-1 nominal centres asked for [Hz]; a :class:`~core.errors.TreadexWarning`
+            when a band reaches above the quasi-static limit. Default: the bands centred up to the
+            run's upper frequency of interest (checked against the limit with the run, when set).
+        a_weighted : bool, default False
+            Apply IEC 61672-1 A-weighting.
+
+        Returns
+        -------
+        core.spectra.BandLevels
+        """
+        if zone not in self.result.zone_force:
+            raise TreadexError(f"zone: {zone!r} is not one of {sorted(self.result.zone_force)}")
+        if centres is None:
+            centres = [c for c in NOMINAL_THIRD_OCTAVE_CENTRES if c <= self.upper_frequency * (1 + 1e-9)]
+        elif len(centres):
+            check_quasi_static(float(third_octave_edges([max(centres)])[2][0]), self.tread_natural_frequency)
+        return third_octave_levels(self.result.zone_force[zone], self.kinematics.time_step, a_weighted=a_weighted,
+                                   unit="N", centres=centres)
 
     def dominant_frequency(self, zone="leading"):
         """Frequency of the largest non-DC peak of a zone's amplitude spectrum [Hz], or None (:meth:`dominant_peak`)."""
@@ -266,12 +310,13 @@ def road_extent(kinematics, patch_columns, element_width):
     return kinematics.road_rows_needed * kinematics.element_length, patch_columns * element_width
 
 
-def _sampling_warnings(kinematics, upper_frequency, compound):
-    """Warn about the Nyquist frequency and the quasi-static limit; the messages as a tuple."""
+def _sampling_warnings(kinematics, upper_frequency, compound, given):
+    """Warn about the Nyquist frequency and, for an upper frequency ``given``, the quasi-static limit; the messages."""
     with captured(record=True) as caught:
         warnings.simplefilter("always", TreadexWarning)
         check_nyquist(kinematics, upper_frequency)
-        check_quasi_static(upper_frequency, compound.natural_frequency)
+        if given:
+            check_quasi_static(upper_frequency, compound.natural_frequency)
     for warning in caught:
         warnings.warn(warning.message, TreadexWarning, stacklevel=3)
     return tuple(str(w.message) for w in caught)
@@ -374,7 +419,9 @@ def simulate_rolling(
         speed, footprint.dx, tread.circumferential_length, n, revolutions, distance, duration,
         upper_frequency=0.0,  # the Nyquist check comes below, with the quasi-static one
     )
-    caught = _sampling_warnings(kinematics, options.upper_frequency, compound)
+    given = options.upper_frequency is not None
+    upper = options.upper_frequency if given else paper.UPPER_FREQUENCY
+    caught = _sampling_warnings(kinematics, upper, compound, given)
     offset, tread_cols = _centred_columns(tread.shape[1], m, "tread band", tread.dy)
     _, road_cols = _centred_columns(road.shape[1], m, "road", road.dy)
     rows = kinematics.road_rows_needed
@@ -415,7 +462,8 @@ def simulate_rolling(
                                    f"h_ref percentile {options.reference_percentile:g})") from None
     return RollingRun(
         result=result, tread=tread, footprint=footprint, road=road, compound=compound, stiffness=k,
-        reference_height=h_ref, lateral_offset=offset, warnings=caught, upper_frequency=options.upper_frequency,
+        reference_height=h_ref, lateral_offset=offset, warnings=caught, upper_frequency=upper,
+        upper_frequency_set=given,
         contact=options.contact, texture=texture if options.contact == "halfspace" else None,
     )
 

@@ -53,7 +53,7 @@ def compare(design_a, design_b, zone="leading", metrics=None):
             raise TreadexError(f"compare: design {label} must be a Design, got {type(design).__name__}")
     metrics = checked_metrics(metrics)
     simulations = [simulate(d, warn=False) for d in (design_a, design_b)]  # their notes hold the warnings
-    upper = max(d.analysis.upper_frequency for d in (design_a, design_b))
+    upper = max(d.analysis.top_frequency for d in (design_a, design_b))
     step = min(s.kinematics.frequency_resolution for s in simulations)
     step = min(step, upper / 2)
     centres, frequencies = band_centres(upper), frequency_axis(upper, step)

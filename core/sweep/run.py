@@ -41,7 +41,7 @@ def sweep_options(base, metrics=None, zone="leading", bands=True, spectra=False,
     metrics = checked_metrics(metrics)
     if not metrics:
         raise TreadexError("metrics: give at least one metric")
-    upper = base.analysis.upper_frequency
+    upper = base.analysis.top_frequency
     frequencies = None
     if spectra:
         step = upper / SPECTRUM_LINES if frequency_step is None else frequency_step

@@ -133,7 +133,7 @@ class CompareView(TabView):
     def _bands(self, baseline, simulation, zone):
         comparison = self.comparison(baseline, simulation, zone)
         if comparison is None:  # the bands at no change: a plot keeps the kind of axis of its first drawing
-            upper = simulation.design.analysis.upper_frequency if simulation is not None else UPPER_FREQUENCY
+            upper = simulation.design.analysis.top_frequency if simulation is not None else UPPER_FREQUENCY
             centres = [f"{c:g}" for c in band_centres(upper)]
             return hv.Bars((centres, np.zeros(len(centres))), "band [Hz]", "B − A").opts(
                 responsive=True, height=300, ylabel="B − A [dB]", xrotation=60, framewise=True,

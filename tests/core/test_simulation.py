@@ -20,7 +20,8 @@ from core.units import KMH
 pytestmark = pytest.mark.filterwarnings("ignore::core.errors.TreadexWarning")
 
 #: Coarse and short: 2 mm elements, a quarter revolution.
-COARSE = Design().replace({"tread.element_size": 2e-3, "operating.revolutions": 0.25, "analysis.probes": [[5, 30]]})
+COARSE = Design().replace({"tread.element_size": 2e-3, "operating.revolutions": 0.25, "analysis.probes": [[5, 30]],
+                           "analysis.upper_frequency": 2500.0})
 
 
 def histories(result):
@@ -96,7 +97,7 @@ def test_warnings_come_on_every_call_cached_or_not():
             warnings.simplefilter("always")
             s = simulate(COARSE, cache=shared)
         messages = [str(w.message) for w in caught if issubclass(w.category, TreadexWarning)]
-        assert any("quasi-static" in m for m in messages)
+        assert any("quasi-static" in m for m in messages)  # COARSE sets its band above C/(4h)
         assert s.notes == tuple(sorted(set(m.splitlines()[0] for m in messages)))
 
 

@@ -38,7 +38,8 @@ def test_a_second_thread_waits_until_the_first_has_put_the_filters_back():
 
 
 def test_a_quiet_run_keeps_its_warnings_as_notes_and_gives_none():
-    design = Design().replace({"road.kind": "smooth", "tread.element_size": 2e-3})  # 2.5 kHz > C/(4h)
+    design = Design().replace({"road.kind": "smooth", "tread.element_size": 2e-3,
+                               "analysis.upper_frequency": 2500.0})  # set above C/(4h): it warns
     with warnings.catch_warnings(record=True) as given:
         warnings.simplefilter("always")
         quiet = simulate(design, cache=ResultCache(), warn=False)

@@ -13,9 +13,9 @@ EVIL = "<script>alert(1)</script>"
 
 
 def _simulate(design):
-    """The simulation of a design at the paper's 2,500 Hz band, which lies above the compound's 1,833 Hz."""
+    """The simulation of a design with the paper's 2,500 Hz band set, which lies above the compound's 1,833 Hz."""
     with pytest.warns(TreadexWarning, match="upper frequency 2500 Hz lies above the tread natural frequency"):
-        return simulate(design)
+        return simulate(design.replace("analysis.upper_frequency", 2500.0))
 
 
 def _html_of(layout):

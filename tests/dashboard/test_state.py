@@ -316,9 +316,9 @@ def test_mechanics_solution_gives_the_fe_results(state):
 
 
 def test_validation_notes_survive_a_cache_hit():
-    state = AppState()
+    state = AppState(design=Design().replace("analysis.upper_frequency", 2500.0))
     notes = list(state.notes)
-    assert any("quasi-static" in n for n in notes)  # the run's 2.5 kHz band lies above C/(4h) = 1833 Hz
+    assert any("quasi-static" in n for n in notes)  # the 2.5 kHz band set lies above C/(4h) = 1833 Hz
     state.operating.speed = 90.0
     state.operating.speed = 80.0  # back to a cached run
     assert state.notes == notes
@@ -335,7 +335,7 @@ def test_the_nyquist_note_follows_the_speed_of_a_re_timed_run(state):
     assert state.run.result.zone_force["leading"] is forces  # re-timed, not rolled again
     state.operating.speed = 80.0
     assert not any("Nyquist" in n for n in state.notes)
-    assert any("quasi-static" in n for n in state.notes)
+    assert not any("quasi-static" in n for n in state.notes)  # the default band is not set: not checked
 
 
 def test_an_uploaded_pressure_map_becomes_the_footprint(state):

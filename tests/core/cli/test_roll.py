@@ -39,9 +39,8 @@ def test_roll_json_has_the_documented_keys():
     assert out["dominant_frequency_hz"] == pytest.approx(out["pitch_frequency_hz"], rel=1e-9)  # smooth road
     assert out["max_equilibrium_error"] < 1e-9
     assert out["tread_natural_frequency_hz"] == pytest.approx(1833, abs=1.5)
-    # the default band of interest (2,500 Hz, the paper's) lies above the tread natural frequency
-    assert any("above the tread natural frequency" in w for w in out["warnings"])
-    assert "treadex roll: warning: upper frequency 2500 Hz" in done.stderr
+    # the default band of interest (the paper's 2,500 Hz) is not set: not checked against the quasi-static limit
+    assert out["warnings"] == [] and done.stderr == ""
 
 
 def test_roll_us_units_and_exports(tmp_path):

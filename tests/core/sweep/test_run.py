@@ -76,7 +76,7 @@ def test_a_seed_sweep_matches_simulate_point_by_point(base):
         assert float(point.p_avg_range) == float(np.ptp(s.result.p_avg))
         assert float(point.cop_x_range) == float(np.ptp(s.result.cop_x))
         k = s.kinematics
-        oracle = overall_level_oracle(s.result.zone_force["leading"], k.time_step, base.analysis.upper_frequency)
+        oracle = overall_level_oracle(s.result.zone_force["leading"], k.time_step, base.analysis.top_frequency)
         assert float(point.overall_level) == pytest.approx(oracle, abs=1e-9)
         bands = point.band_level.sel(zone="leading")  # energy sum of the bands = the overall level
         total = 10 * math.log10(np.nansum(10 ** (bands.values / 10)))
