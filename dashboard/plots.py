@@ -256,19 +256,88 @@ MARKER_COLOURS = {spectra.PITCH_HARMONICS: "#ff9500", spectra.QUASI_STATIC_LIMIT
                   spectra.NYQUIST: "#8e8e93"}
 
 
-def spectrum_plot(frequency, values, ylabel, title, markers, logy=True, xlabel="frequency [Hz]"):
-    """A spectrum on log axes with labelled vertical markers {label: [frequencies]}, the legend below."""
-    keep = frequency > 0
-    curve = hv.Curve((frequency[keep], values[keep]), "frequency", "value", label="spectrum").opts(
-        logx=True, logy=logy, xlabel=xlabel, ylabel=ylabel, responsive=True, height=380, tools=["hover"],
-        title=title, framewise=True)
-    layers = [curve]
+def readable_number(value, unit=""):
+    """A number as people write it: 3 significant digits and an SI prefix from k up ("11.1 kHz", "0.05 N", "250").
+
+    The Python twin of the plots' tick formatter (:func:`readable_ticks`), which runs in the browser.
+
+    Examples
+    --------
+    >>> readable_number(11110.1, "Hz"), readable_number(738.81, "Hz"), readable_number(0.05, "N"), readable_number(30)
+    ('11.1 kHz', '739 Hz', '0.05 N', '30')
+    """
+    magnitude = abs(float(value))
+    scale, prefix = next(((s, p) for s, p in ((1e9, "G"), (1e6, "M"), (1e3, "k")) if magnitude >= s), (1.0, ""))
+    digits = f"{float(f'{value / scale:.3g}'):g}"
+    if unit:
+        return f"{digits} {prefix}{unit}"
+    return digits + prefix
+
+
+#: The tick formatter's JavaScript: :func:`readable_number` in the browser (``unit`` is a template argument).
+READABLE_TICK_JS = """
+const unit = UNIT;
+const magnitude = Math.abs(tick);
+let scale = 1, prefix = "";
+for (const [s, p] of [[1e9, "G"], [1e6, "M"], [1e3, "k"]]) {
+    if (magnitude >= s) { scale = s; prefix = p; break; }
+}
+const digits = String(Number((tick / scale).toPrecision(3)));
+return unit ? digits + " " + prefix + unit : digits + prefix;
+"""
+
+
+def readable_ticks(unit=""):
+    """A Bokeh tick formatter that writes each tick as :func:`readable_number` does ("11.1 kHz", not "1.111e+04")."""
+    import json
+
+    from bokeh.models import CustomJSTickFormatter
+
+    return CustomJSTickFormatter(code=READABLE_TICK_JS.replace("UNIT", json.dumps(unit)))
+
+
+def _marker_layers(markers):
+    layers = []
     for label, freqs in markers.items():
         freqs = [f for f in np.atleast_1d(freqs) if f > 0]
         if freqs:
             layers.append(hv.VLines(freqs, label=label).opts(color=MARKER_COLOURS.get(label, "#34c759"),
                                                             line_dash="dashed", line_width=1.5))
-    return hv.Overlay(layers).opts(legend_position="bottom")
+    return layers
+
+
+def spectrum_plot(frequency, values, ylabel, title, markers, logy=True, xlabel="frequency [Hz]", xunit="Hz"):
+    """A spectrum on log axes with labelled vertical markers {label: [frequencies]}, the legend below."""
+    keep = frequency > 0
+    curve = hv.Curve((frequency[keep], values[keep]), "frequency", "value", label="spectrum").opts(
+        logx=True, logy=logy, xlabel=xlabel, ylabel=ylabel, responsive=True, height=380, tools=["hover"],
+        title=title, framewise=True, xformatter=readable_ticks(xunit), yformatter=readable_ticks())
+    return hv.Overlay([curve, *_marker_layers(markers)]).opts(legend_position="bottom")
+
+
+#: Stems of a line spectrum on a log axis start this far below its largest line [-] (smaller lines are not drawn).
+STEM_FLOOR = 1e-6
+
+
+def line_spectrum_plot(frequency, values, ylabel, title, markers, logy=True, xlabel="frequency [Hz]", xunit="Hz"):
+    """A periodic record's spectrum as what it is: a stem at each line, up to its Fourier amplitude.
+
+    The stems are the segments of one curve, broken by NaN, so the element is a Curve as
+    :func:`spectrum_plot`'s is: a DynamicMap that shows one and then the other keeps its plot.
+    On a log axis a stem rises from :data:`STEM_FLOOR` × the largest line.
+    """
+    keep = frequency > 0
+    f, v = frequency[keep], values[keep]
+    base = 0.0
+    if logy and np.any(v > 0):
+        base = STEM_FLOOR * v.max()
+        f, v = f[v > base], v[v > base]
+    x = np.column_stack([f, f, np.full(f.size, np.nan)]).ravel()
+    y = np.column_stack([np.full(f.size, base), v, np.full(f.size, np.nan)]).ravel()
+    stems = hv.Curve((x, y), "frequency", "value", label="lines").opts(
+        logx=True, logy=logy, xlabel=xlabel, ylabel=ylabel, responsive=True, height=380, tools=["hover"],
+        title=title, framewise=True, line_width=2, xformatter=readable_ticks(xunit), yformatter=readable_ticks())
+    return hv.Overlay([stems, *_marker_layers(markers)]).opts(legend_position="bottom")
 
 
 def band_levels_plot(levels, title):

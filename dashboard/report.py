@@ -305,9 +305,11 @@ def build_report(simulation, title="treadex report", baseline=None):
                               f"{html_text(window)}</p>"))
     # a constant force (a slick on a smooth road) has an all-zero spectrum: no log axis for it
     flat = not np.any(s.values[1:] > 0)
-    parts.append(pn.pane.HoloViews(plots.spectrum_plot(s.frequency, s.values, f"amplitude [{force}]",
-                                                       "Amplitude spectrum, leading zone", marks,
-                                                       logy=not flat).opts(
+    draw = plots.line_spectrum_plot if s.periodic else plots.spectrum_plot  # a periodic run: its exact lines
+    how = "exact lines, whole revolutions" if s.periodic else f"{s.window} window"
+    parts.append(pn.pane.HoloViews(draw(s.frequency, s.values, f"amplitude [{force}]",
+                                        f"Amplitude spectrum, leading zone ({how})", marks,
+                                        logy=not flat).opts(
         hv.opts.Curve(responsive=False, width=900, height=360))))
     levels = spectra.third_octave_levels(leading, run.kinematics.time_step, unit=force)
     parts.append(pn.pane.HoloViews(plots.band_levels_plot(levels, "1/3-octave levels, leading zone").opts(

@@ -54,7 +54,8 @@ def run(args):
     size = Path(args.out).stat().st_size
     absent = "" if not missing else ", missing " + ", ".join(missing)
     print(f"wrote {args.out} ({size / 1e6:.2f} MB, self-contained{absent})")
+    window = "rectangular" if run_.periodic else run_.spectrum_window
     print(f"{describe_lines(spectral_lines(run_, units), units.label('force'))}; {run_.kinematics.steps} steps, "
-          f"{run_.spectrum_window} window, equilibrium error {relative_error_text(run_.result.equilibrium_error)}")
+          f"{window} window, equilibrium error {relative_error_text(run_.result.equilibrium_error)}")
     print(f"design key {simulation.design.key}")
     return 0

@@ -117,17 +117,20 @@ class SpectraView(TabView):
             s = spectra.power_spectral_density(signal, dt, unit=label)
             return plots.spectrum_plot(s.frequency, s.values, f"PSD [{s.unit}]", f"PSD of zone {zone} (Welch)",
                                        self.markers(s.frequency[-1]))
-        s = spectra.amplitude_spectrum(signal, dt, window=window, unit=label)
+        # a run of whole revolutions: its exact lines (rectangular window), drawn as stems
+        s = spectra.amplitude_spectrum(signal, dt, window=None if run.periodic else window, unit=label,
+                                       periodic=run.periodic)
+        draw = plots.line_spectrum_plot if s.periodic else plots.spectrum_plot
+        how = "exact lines, whole revolutions" if s.periodic else f"{s.window} window"
         if kind == "orders":
             rotation = run.kinematics.rotation_frequency
             marks = {k: spectra.frequency_to_order(np.asarray(v), rotation)
                      for k, v in self.markers(s.frequency[-1]).items()}
-            return plots.spectrum_plot(spectra.frequency_to_order(s.frequency, rotation), s.values,
-                                       f"amplitude [{label}]", f"Order spectrum of zone {zone}", marks,
-                                       xlabel="order [events per revolution]")
-        return plots.spectrum_plot(s.frequency, s.values, f"amplitude [{label}]",
-                                   f"Amplitude spectrum of zone {zone} ({window} window)",
-                                   self.markers(s.frequency[-1]))
+            return draw(spectra.frequency_to_order(s.frequency, rotation), s.values, f"amplitude [{label}]",
+                        f"Order spectrum of zone {zone} ({how})", marks, xlabel="order [events per revolution]",
+                        xunit="")
+        return draw(s.frequency, s.values, f"amplitude [{label}]", f"Amplitude spectrum of zone {zone} ({how})",
+                    self.markers(s.frequency[-1]))
 
     def _notes(self, run):
         k = run.kinematics
