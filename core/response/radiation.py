@@ -68,6 +68,40 @@ def radiated_power(velocity_integral, efficiency=1.0, horn_gain_db=0.0):
     return AIR_DENSITY * SOUND_SPEED * efficiency * 10 ** (horn_gain_db / 10) * np.asarray(velocity_integral)
 
 
+def coincidence_frequency(mass_per_area, bending_stiffness, sound_speed=SOUND_SPEED):
+    """Coincidence frequency of a plate: f_c = c²/(2π)·sqrt(m''/B) [Hz] [1]_.
+
+    There the free bending wave, of wavenumber k_B = (ω²·m''/B)^¼, travels at the speed
+    of sound: k_B = ω/c. Well below it a plate radiates inefficiently (σ ≪ 1); σ tends to 1
+    above it.
+
+    Parameters
+    ----------
+    mass_per_area : float
+        Mass per area m'' [kg/m²].
+    bending_stiffness : float
+        Bending stiffness B in the direction of the wave [N·m].
+    sound_speed : float, default :data:`SOUND_SPEED`
+        Speed of sound c [m/s].
+
+    Returns
+    -------
+    float
+        f_c [Hz].
+
+    Examples
+    --------
+    >>> round(coincidence_frequency(12.0, 5.0)), round(coincidence_frequency(12.0, 1.0))  # the default belt
+    (29042, 64939)
+    """
+    from .._checks import positive_scalar
+
+    mass = positive_scalar("mass_per_area", mass_per_area, "kg/m^2")
+    stiffness = positive_scalar("bending_stiffness", bending_stiffness, "N m")
+    c = positive_scalar("sound_speed", sound_speed, "m/s")
+    return c**2 / (2 * math.pi) * math.sqrt(mass / stiffness)
+
+
 def power_level_db(power):
     """10·log10(P / 1 pW) [dB re 1e-12 W]; -inf for no power."""
     return 10 * math.log10(power / REFERENCE_POWER) if power > 0 else -math.inf
