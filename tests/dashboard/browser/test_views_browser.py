@@ -1,4 +1,4 @@
-"""What a designer sees in the browser: refused values go back in their box, the opening warning, the 1/3-octave
+"""What a designer sees in the browser: refused values go back in their box, a set band's warning, the 1/3-octave
 levels, a zoom that survives a new result, and a report download that leaves the page fetching nothing outside."""
 
 import pytest
@@ -14,8 +14,14 @@ def _box(app, css):
     return app.page.locator(f".{css} input.bk-input").first
 
 
-def test_the_opening_designs_warning_is_shown_when_the_page_opens(app):
-    note = app.page.locator(".notyf__message", has_text="quasi-static excitation method does not hold")
+def test_an_upper_frequency_set_above_the_tread_limit_is_warned_of(app):
+    # the opening design does not set its band (the paper's 2.5 kHz, unchecked): it opens without a warning
+    card = app.page.locator(".card").filter(has=app.page.locator(".w-operating-speed"))
+    card.locator(".card-header").filter(has_text="Advanced").first.click()
+    revision = app.revision()
+    app.set_number("w-operating-upper_frequency", 2400)  # above C/(4h) = 1832.9 Hz
+    app.wait_revision_above(revision)
+    note = app.page.locator(".notyf__message", has_text="upper frequency 2400 Hz lies above the tread natural")
     expect(note.first).to_be_visible(timeout=15_000)
 
 
