@@ -453,9 +453,9 @@ class AnalysisDesign(Section):
     upper_frequency: float = setting(None, "Hz", low=0.0, low_open=True, high=MAX_FREQUENCY, optional=True,
                                      soft=(500.0, 10000.0), step=100.0, label="Upper frequency", cli="fmax",
                                      app="advanced", form="operating", shown=paper.UPPER_FREQUENCY,
-                                     doc="Upper frequency of interest (None: the paper's 2.5 kHz): the run warns when "
-                                         "Nyquist lies below it and, when it is set, when it lies above the "
-                                         "quasi-static limit C/(4h).")
+                                     doc="Upper frequency of interest; none: the paper's 2.5 kHz, not checked "
+                                         "against the quasi-static limit C/(4h). The run warns when Nyquist lies "
+                                         "below it, and when one set lies above C/(4h).")
 
     @property
     def top_frequency(self):

@@ -306,7 +306,8 @@ def test_help_states_the_designs_defaults(capsys, monkeypatch):
     text = " ".join(capsys.readouterr().out.split())
     assert "(default: the design's 140 mm)" in text  # the patch length and width
     assert "--road-kind smooth|sine|random|aggregate|file" in text and "(default: the design's random)" in text
-    assert "(default: the design's 2500 Hz)" in text and "(default: the design's 75 %)" in text
+    assert "none: the paper's 2.5 kHz" in text and "(default: the design's none)" in text  # --fmax
+    assert "(default: the design's 75 %)" in text
     assert "--set PATH=VALUE" in text
     with pytest.raises(SystemExit):
         main(["footprint", "--help"])
