@@ -4,6 +4,8 @@ failed points, Cancel, the dataset download, bad input refused with the last res
 Every sweep runs at 2 mm elements (a roll costs some 0.3 s) and in this process (*Workers* 1).
 """
 
+import warnings
+
 import holoviews as hv
 import numpy as np
 import pytest
@@ -31,8 +33,9 @@ def _sweep(view, first, values, second=None, second_values=None):
 
 
 def _simulate(design):
-    """A design's simulation: the paper's 2,500 Hz band lies above the compound's 1,833 Hz, and it says so."""
-    with pytest.warns(TreadexWarning, match="lies above the tread natural frequency"):
+    """A design's simulation: its band is not set (the paper's 2,500 Hz, unchecked), so it gives no warning."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", TreadexWarning)
         return simulate(design)
 
 
