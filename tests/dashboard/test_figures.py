@@ -26,8 +26,18 @@ def options(element):
     for group in ("plot", "style"):
         found.update(hv.Store.lookup_options("bokeh", element, group).kwargs)
     found.pop("hooks", None)
-    # a Cycle compares by identity: compare its values
-    return {k: ("Cycle", tuple(v.values)) if isinstance(v, hv.Cycle) else v for k, v in found.items()}
+    # a Cycle and a Bokeh model (a tick formatter) compare by identity: compare their values
+    return {k: comparable(v) for k, v in found.items()}
+
+
+def comparable(value):
+    from bokeh.model import Model
+
+    if isinstance(value, hv.Cycle):
+        return "Cycle", tuple(value.values)
+    if isinstance(value, Model):
+        return type(value).__name__, value.properties_with_values(include_defaults=False)
+    return value
 
 
 def assert_same_figure(shown, drawn):
@@ -143,7 +153,7 @@ def test_a_plain_script_saves_a_figure(tmp_path):
                           env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "HOME": str(tmp_path)}, timeout=300)
     assert done.returncode == 0, done.stderr
     page = (tmp_path / "s.html").read_text()
-    assert "Amplitude spectrum of zone leading (hann window)" in page and "Bokeh" in page
+    assert "Amplitude spectrum of zone leading (exact lines, whole revolutions)" in page and "Bokeh" in page
 
 
 def test_the_response_figures_are_the_tabs(state):
