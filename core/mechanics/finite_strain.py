@@ -50,14 +50,21 @@ from .section import TreadSection, mesh_block_on_base, mesh_rib_cell
 
 #: Default compression: the road's displacement over the tread height [-].
 DEFAULT_COMPRESSION = 0.10
-#: Normal and tangential penalty ε = PENALTY_FACTOR · E / h [Pa/m]: the penetration is about
-#: h/(PENALTY_FACTOR · H) of the compression, below 1e-4 on the default meshes.
+#: Normal penalty ε_N = PENALTY_FACTOR · 3μ / h [Pa/m] (3μ ≈ E): the penetration is about
+#: h/(PENALTY_FACTOR · H) of the compression away from corners, at most 0.12 % at the block edge
+#: of the coarse 0.04 in mesh.
 PENALTY_FACTOR = 1e3
 #: Newton tolerance on the free-DOF residual, relative to the largest nodal force [-]; round-off holds
 #: it near 1e-9 (the penalty and λ/μ = 50 condition the tangent).
 NEWTON_TOLERANCE = 1e-7
 #: Newton iterations before a load step is halved.
 NEWTON_ITERATIONS = 25
+#: Tangential penalty over the normal one: a full share (1) makes Newton cycle between stick and slip
+#: at the slip front; 0.03 converges over μ = 0.3-1 and keeps the small-strain grip result within
+#: 0.5 % of the linear no-slip model (tests).
+TANGENTIAL_SHARE = 0.03
+#: Quadrature order: 3 × 3 Gauss points, full integration of Q2 on rectangles.
+QUADRATURE_ORDER = 4
 
 
 @dataclass(frozen=True)
@@ -144,7 +151,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
 
     friction = friction_coefficient(friction)
     u_elem, p_elem = _elements(mesh)
-    ub = Basis(mesh, u_elem)
+    ub = Basis(mesh, u_elem, intorder=QUADRATURE_ORDER)
     pb = Basis(mesh, p_elem, quadrature=ub.quadrature)
     nu_, np_ = ub.N, pb.N
     fixed = _dirichlet(ub, constraints)
@@ -155,19 +162,19 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
 
     @LinearForm
     def internal(v, w):
-        return np.einsum("ij...,ij...", w.P.value, v.grad)
+        return np.einsum("ij...,ij...", np.asarray(w.P), v.grad)
 
     @LinearForm
     def volumetric(q, w):
-        return w.g.value * q
+        return np.asarray(w.g) * q
 
     @BilinearForm
     def tangent_uu(du, v, w):
-        return np.einsum("ijkl...,kl...,ij...", w.A.value, du.grad, v.grad)
+        return np.einsum("ijkl...,kl...,ij...", np.asarray(w.A), du.grad, v.grad)
 
     @BilinearForm
     def tangent_pu(dp, v, w):
-        return np.einsum("ij...,ij...", w.G.value, v.grad) * dp
+        return np.einsum("ij...,ij...", np.asarray(w.G), v.grad) * dp
 
     @BilinearForm
     def tangent_pp(dp, q, w):
@@ -176,7 +183,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
     fb = None
     if contact is not None:
         fb = FacetBasis(mesh, u_elem, facets=mesh.boundaries[contact])
-        X = fb.global_coordinates().value
+        X = np.asarray(fb.global_coordinates())
         weights = fb.dx
         if road_y0 is None:
             road_y0 = float(mesh.p[1, np.unique(mesh.facets[:, mesh.boundaries[contact]])].max())
@@ -188,11 +195,12 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
 
         @LinearForm
         def contact_force(v, w):
-            return w.tn.value * v[1] + w.tt.value * v[0]
+            return np.asarray(w.tn) * v[1] + np.asarray(w.tt) * v[0]
 
         @BilinearForm
         def contact_tangent(du, v, w):
-            return (w.kny.value * du[1] * v[1] + w.ktx.value * du[0] * v[0] + w.kty.value * du[1] * v[0])
+            return (np.asarray(w.kny) * du[1] * v[1] + np.asarray(w.ktx) * du[0] * v[0]
+                    + np.asarray(w.kty) * du[1] * v[0])
 
     # volumetric residual over ∫ q: a relative error of J
     cell_volume = asm(LinearForm(lambda q, w: q), pb)
@@ -206,14 +214,14 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
     def residual_and_state(u, p, road_y):
         uq, pq = ub.interpolate(u), pb.interpolate(p)
         F = uq.grad + np.eye(2)[:, :, None, None]
-        P, A, G, J = stress_and_tangent(material, F, pq.value)
+        P, A, G, J = stress_and_tangent(material, F, np.asarray(pq))
         f_int = asm(internal, ub, P=P)
-        f_vol = asm(volumetric, pb, g=J - 1 - pq.value / material.bulk_lame)
+        f_vol = asm(volumetric, pb, g=J - 1 - np.asarray(pq) / material.bulk_lame)
         contact_state, f_c = None, np.zeros(nu_)
         if fb is not None:
-            cu = fb.interpolate(u).value
+            cu = np.asarray(fb.interpolate(u))
             contact_state = road_contact(X[0] + cu[0], X[1] + cu[1], road_y, history_x, history_t, friction,
-                                         penalty, penalty)
+                                         penalty, TANGENTIAL_SHARE * penalty)
             f_c = asm(contact_force, fb, tn=contact_state.normal, tt=contact_state.tangential)
         return (P, A, G, J), f_int, f_vol, contact_state, f_c
 
@@ -273,7 +281,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
             penetration = float(state.normal.max() / penalty)
             contact_length = float(np.sum(weights * touching))
             slip = float(np.sum(weights * state.slipping) / contact_length) if contact_length > 0 else 0.0
-            cu = fb.interpolate(u).value
+            cu = np.asarray(fb.interpolate(u))
             history_x[...] = X[0] + cu[0]
             history_t[...] = state.tangential
         log.append(LoadStep(level * indentation, road_force, road_shear, base_reaction, iteration,
@@ -282,7 +290,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
     if fb is None:
         cx = cc = cw = cn = ct = np.zeros(0)
     else:
-        cx, cc, cw, cn, ct = X[0], X[0] + fb.interpolate(u).value[0], weights, state.normal, state.tangential
+        cx, cc, cw, cn, ct = X[0], X[0] + np.asarray(fb.interpolate(u))[0], weights, state.normal, state.tangential
     f_int = residual_and_state(u, p, None if fb is None else road_y0 - indentation)[1]
     return ContactSolution(ub, pb, u, p, f_int, tuple(log), cx, cc, cw, cn, ct)
 

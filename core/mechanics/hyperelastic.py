@@ -16,7 +16,9 @@ C₁₀(I₁ − 3) + C₀₁(I₂ − 3) − 2(C₁₀ + 2C₀₁) ln J + λ/2 
 neo-Hookean for C₀₁ = 0. Linearised about F = I it is Hooke's law with shear modulus
 μ = 2(C₁₀ + C₀₁) [Pa] and Lamé constant λ [Pa]: σ = λ tr ε I + 2μ ε. treadex takes μ and λ from the
 compound's E and ν, so the small-strain limit is the linear model's material, and splits μ into
-C₁₀ = (1 − β) μ/2 and C₀₁ = β μ/2 by the Mooney-Rivlin share β ∈ [0, 1) (β = 0: neo-Hookean).
+C₁₀ = (1 − β) μ/2 and C₀₁ = β μ/2 by the Mooney-Rivlin share β ∈ [0, 1) (β = 0: neo-Hookean). The
+C₀₁ term is not purely deviatoric: linearised it adds 4C₀₁ to λ, so the penalty constant is
+λ − 4C₀₁ (the ``bulk_lame`` of :class:`Rubber`) and the small-strain Lamé constant stays λ.
 
 The first Piola-Kirchhoff stress [Pa] is
 
@@ -54,7 +56,7 @@ class Rubber:
 
     c10: float  #: first Mooney-Rivlin constant C₁₀ [Pa]
     c01: float  #: second Mooney-Rivlin constant C₀₁ [Pa] (0: neo-Hookean)
-    bulk_lame: float  #: Lamé constant λ of the volumetric penalty [Pa]
+    bulk_lame: float  #: constant of the volumetric penalty p²/(2·bulk_lame): λ − 4C₀₁ [Pa]
 
     @property
     def shear_modulus(self):
@@ -93,7 +95,8 @@ def rubber(modulus, poisson_ratio, model="neo-hookean", mooney_rivlin_share=0.0)
         raise TreadexError(f"mooney_rivlin_share: must lie in [0, 1), got {mooney_rivlin_share!r}")
     mu = modulus / (2 * (1 + poisson_ratio))
     lam = modulus * poisson_ratio / ((1 + poisson_ratio) * (1 - 2 * poisson_ratio))
-    return Rubber(c10=(1 - share) * mu / 2, c01=share * mu / 2, bulk_lame=lam)
+    # I₂ has a volumetric part: linearised, C₀₁(I₂ − 3) adds 4C₀₁ to λ, which the penalty gives back
+    return Rubber(c10=(1 - share) * mu / 2, c01=share * mu / 2, bulk_lame=lam - 2 * share * mu)
 
 
 def _inv_det(F):
