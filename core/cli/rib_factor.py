@@ -3,10 +3,11 @@
 import sys
 
 from ._common import emit_json
-from ._fe_args import add_fe_command, contact_of, open_fe_case
+from ._fe_args import add_fe_command, finite_strain_options, model_report, open_fe_case
 
 EPILOG = """example (the paper's Fig. 9 case, 0.2 in spacing, 25 % rib):
   treadex rib-factor --ratio 0.25 --spacing-in 0.2 --units us
+  treadex rib-factor --ratio 0.25 --spacing-in 0.2 --model finite-strain --friction 0   # frictionless road
 """
 
 
@@ -18,7 +19,7 @@ def register(subparsers):
         "displacement: carcass-line stress at the paper's 5 nodes (rib centre → block centre, "
         "normalised to the least under contact) and the rib factor = stress at the rib centre / "
         "mean stress under contact.",
-        epilog=EPILOG, run=run, ratio=True, slip=True,
+        epilog=EPILOG, run=run, ratio=True, slip=True, model=True,
     )
 
 
@@ -27,7 +28,14 @@ def run(args):
 
     case = open_fe_case(args, STATIC_ELEMENT_SIZE)
     units, section, size, small = case.units, case.section, case.element_size, case.small
-    result = rib_analysis(section, size, grip=not args.slip)
+    finite = None
+    if args.model == "finite-strain":
+        from ..mechanics import finite_strain
+
+        finite = finite_strain.rib_analysis(section, size, **finite_strain_options(args))
+        result = finite.result
+    else:
+        result = rib_analysis(section, size, grip=not args.slip)
     report = case.report({
         "rib_factor": result.rib_factor,
         "normalised_stress": result.normalised_stress,
@@ -37,7 +45,7 @@ def run(args):
         "pressure_unit": units.label("pressure"),
         "compression_" + small: units.from_si("small_length", result.carcass.compression),
         "element_size_mm": size * 1e3,
-        "contact": contact_of(args),
+        **model_report(args, finite),
     })
     if args.json:
         emit_json(report)
@@ -50,4 +58,8 @@ def run(args):
                                       result.normalised_stress), start=1):
         out.write(f"{k:4d}  {x:9.4g}   {p:12.5g}   {n:8.4f}\n")
     out.write("node 1 = rib centre; nodes 2-5 = block edge to block centre (under contact)\n")
+    if finite is not None:
+        out.write(f"finite strain ({finite.model}), μ = {finite.friction:g}, "
+                  f"compression {100 * finite.compression:g} % "
+                  f"of the tread height, {len(finite.steps)} load steps\n")
     return 0

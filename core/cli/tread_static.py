@@ -3,11 +3,12 @@
 import sys
 
 from ._common import emit_json
-from ._fe_args import add_fe_command, contact_of, open_fe_case
+from ._fe_args import add_fe_command, finite_strain_options, model_report, open_fe_case
 
 EPILOG = """examples:
   treadex tread-static --block-width-in 0.6
   treadex tread-static --block-width-in 0.6 --undertread-in 0 --json   # block bonded at its root
+  treadex tread-static --model finite-strain --friction 0.6 --compression 10   # rigid road, Coulomb friction
 """
 
 
@@ -18,7 +19,7 @@ def register(subparsers):
         description="Plane-strain FE of a square-edged block under uniform contact displacement; "
         "prints the vertical stress along the bonded carcass line and the ratio of the mean stress "
         "over the edge band (the paper's 0.060 in element) to the stress under the block centre.",
-        epilog=EPILOG, run=run, slip=True,
+        epilog=EPILOG, run=run, slip=True, model=True,
     )
 
 
@@ -27,7 +28,14 @@ def run(args):
 
     case = open_fe_case(args, STATIC_ELEMENT_SIZE)
     units, section, size, small = case.units, case.section, case.element_size, case.small
-    result = single_block(section, size, grip=not args.slip)
+    finite = None
+    if args.model == "finite-strain":
+        from ..mechanics import finite_strain
+
+        finite = finite_strain.single_block(section, size, **finite_strain_options(args))
+        result = finite.result
+    else:
+        result = single_block(section, size, grip=not args.slip)
     carcass = result.carcass
     report = case.report({
         "edge_to_centre_ratio": result.edge_to_centre_ratio,
@@ -38,7 +46,7 @@ def run(args):
         f"carcass_x_{small}": units.from_si("small_length", carcass.x),
         "carcass_stress": units.from_si("pressure", carcass.pressure),
         "element_size_mm": size * 1e3,
-        "contact": contact_of(args),
+        **model_report(args, finite),
     })
     if args.json:
         emit_json(report)
@@ -46,6 +54,11 @@ def run(args):
     out = sys.stdout
     pu = units.label("pressure")
     out.write(f"edge-to-centre ratio {result.edge_to_centre_ratio:.4f}  (paper, Fig. 8: ~1.25)\n")
+    if finite is not None:
+        out.write(f"finite strain ({finite.model}), μ = {finite.friction:g}, "
+                  f"compression {100 * finite.compression:g} % "
+                  f"of the tread height, {len(finite.steps)} load steps, {100 * report['slip_fraction']:.0f} % of "
+                  "the contact sliding\n")
     out.write(f"edge band mean {report['edge_pressure']:.5g} {pu}, centre {report['centre_pressure']:.5g} {pu}"
               f"  (band {report[f'edge_band_{small}']:.4g} {small})\n")
     out.write(f"carcass line, x from the block centre [{small}] : pressure [{pu}]\n")

@@ -89,3 +89,33 @@ def test_coarse_mesh_warning_reaches_stderr():
     assert done.stderr.startswith("treadex tread-frf: warning: element_size:")
     assert "coarser than 16 elements per wavelength" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
+
+
+def test_tread_static_finite_strain_json_matches_the_api():
+    from core.mechanics import finite_strain
+
+    report = _json("tread-static", "--model", "finite-strain", "--friction", "0.3", "--compression", "5",
+                   "--element-size-mm", "1.016")
+    expected = finite_strain.single_block(TreadSection(), 0.04 * INCH, compression=0.05, friction=0.3)
+    assert report["model"] == "finite-strain" and report["friction"] == 0.3
+    assert report["edge_to_centre_ratio"] == pytest.approx(expected.result.edge_to_centre_ratio, rel=1e-9)
+    assert report["compression_percent"] == pytest.approx(5.0)
+    assert report["reaction_balance"] < 1e-6
+
+
+def test_rib_factor_finite_strain_prints_the_model():
+    done = _run("rib-factor", "--ratio", "0.5", "--model", "finite-strain", "--friction", "inf", "--compression", "2",
+                "--element-size-mm", "1.016")
+    assert done.returncode == 0, done.stderr
+    assert "finite strain (neo-hookean), μ = inf, compression 2 %" in done.stdout
+
+
+@pytest.mark.parametrize("args, text", [
+    (["--friction", "-1"], "friction: must be >= 0"),
+    (["--compression", "60"], "--compression: must lie in (0, 50)"),
+    (["--slip"], "--slip: the finite-strain road has Coulomb friction"),
+])
+def test_finite_strain_bad_input_exits_2(args, text):
+    done = _run("tread-static", "--model", "finite-strain", *args)
+    assert done.returncode == 2
+    assert text in done.stderr and "Traceback" not in done.stderr
