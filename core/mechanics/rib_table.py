@@ -44,6 +44,9 @@ class RibFactorGrid:
     plain_groove: np.ndarray  #: (spacings,) FE factor at r = 0 [-]
     section: TreadSection  #: the section (its r and s are replaced per entry)
     element_size: float  #: mesh size [m]
+    model: str = "linear"  #: "linear" or "finite-strain"
+    friction: float = float("inf")  #: Coulomb μ of the finite-strain road [-] (linear: grip or slip only)
+    compression: float = 0.0  #: finite-strain road displacement over the tread height [-] (linear: 0)
 
 
 def _grid_axis(name, values, low, high):
@@ -56,7 +59,8 @@ def _grid_axis(name, values, low, high):
 
 
 def compute_rib_factor_grid(section=None, ratios=DEFAULT_RATIOS, spacings_m=DEFAULT_SPACINGS_M,
-                            element_size=STATIC_ELEMENT_SIZE, grip=True):
+                            element_size=STATIC_ELEMENT_SIZE, grip=True, model="linear", friction=float("inf"),
+                            compression=0.1):
     """Rib factor of every (r, s) of a grid by static FE (paper Fig. 9-11).
 
     Parameters
@@ -70,7 +74,14 @@ def compute_rib_factor_grid(section=None, ratios=DEFAULT_RATIOS, spacings_m=DEFA
     element_size : float, default 0.01 in
         Element size [m].
     grip : bool, default True
-        No-slip contact.
+        No-slip contact (linear model).
+    model : {"linear", "finite-strain"}
+        Linear small-strain FE, or :func:`core.mechanics.finite_strain.rib_analysis` (rigid road, Coulomb
+        friction, neo-Hookean).
+    friction : float, default inf
+        Coulomb μ of the finite-strain model [-].
+    compression : float, default 0.1
+        Road displacement over the tread height of the finite-strain model [-].
 
     Returns
     -------
@@ -80,13 +91,24 @@ def compute_rib_factor_grid(section=None, ratios=DEFAULT_RATIOS, spacings_m=DEFA
     ratios = _grid_axis("ratios", ratios, 0.0, 1.0)
     spacings = _grid_axis("spacings_m", spacings_m, 0.0, np.inf)
 
+    if model not in ("linear", "finite-strain"):
+        raise TreadexError(f"model: must be linear or finite-strain, got {model!r}")
+
     def factor(r, s):
         case = dataclasses.replace(section, rib_ratio=float(r), groove_spacing=float(s))
+        if model == "finite-strain":
+            from . import finite_strain
+
+            return finite_strain.rib_analysis(case, element_size, compression=compression,
+                                              friction=friction).result.rib_factor
         return rib_analysis(case, element_size, grip=grip).rib_factor
 
     factors = np.array([[factor(r, s) for s in spacings] for r in ratios])
     plain = np.array([factor(0.0, s) for s in spacings])
-    return RibFactorGrid(ratios, spacings, factors, plain, section, float(element_size))
+    if model == "linear":
+        return RibFactorGrid(ratios, spacings, factors, plain, section, float(element_size))
+    return RibFactorGrid(ratios, spacings, factors, plain, section, float(element_size), model, float(friction),
+                         float(compression))
 
 
 def rib_factor_table_dict(grid, generated_by="core.mechanics.rib_table", date=None):
@@ -122,7 +144,9 @@ def rib_factor_table_dict(grid, generated_by="core.mechanics.rib_table", date=No
                 "tread_height_m": section.tread_height,
                 "block_width_m": section.block_width,
                 "undertread_depth_m": section.undertread_depth,
-                "contact": "uniform vertical displacement, no slip; carcass line bonded",
+                "contact": ("uniform vertical displacement, no slip; carcass line bonded" if grid.model == "linear"
+                            else f"rigid flat road, Coulomb friction mu = {grid.friction:g}, compression "
+                            f"{100 * grid.compression:g} % of the tread height; carcass line bonded"),
             },
             "compound": {
                 "modulus_pa": section.modulus,
@@ -130,7 +154,9 @@ def rib_factor_table_dict(grid, generated_by="core.mechanics.rib_table", date=No
                 "density_kg_m3": section.density,
             },
             "mesh_size_m": grid.element_size,
-            "element": "9-node biquadratic quadrilateral (skfem ElementQuad2), plane strain, linear",
+            "element": ("9-node biquadratic quadrilateral (skfem ElementQuad2), plane strain, linear"
+                        if grid.model == "linear" else "Taylor-Hood Q2/Q1 (skfem ElementQuad2 + ElementQuad1), "
+                        "plane strain, finite strain, neo-Hookean, mixed u-p"),
             "treadex_version": __version__,
             "generated_by": generated_by,
             "date": date or datetime.datetime.now(datetime.UTC).date().isoformat(),

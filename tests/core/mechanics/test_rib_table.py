@@ -93,3 +93,19 @@ def test_grid_keeps_the_section_compound():
     section = dataclasses.replace(TreadSection(), poisson_ratio=0.45)
     grid = compute_rib_factor_grid(section, ratios=[0.5], spacings_m=[0.2 * INCH], element_size=0.03 * INCH)
     assert grid.section.poisson_ratio == 0.45
+
+
+def test_grid_from_the_finite_strain_model():
+    from core.mechanics import finite_strain
+
+    coarse = 0.04 * INCH
+    grid = compute_rib_factor_grid(ratios=(0.5,), spacings_m=(0.2 * INCH,), element_size=coarse,
+                                   model="finite-strain", friction=0.0, compression=0.05)
+    case = TreadSection(rib_ratio=0.5, groove_spacing=0.2 * INCH)
+    expected = finite_strain.rib_analysis(case, coarse, compression=0.05, friction=0.0).result.rib_factor
+    assert grid.factors[0, 0] == pytest.approx(expected, rel=1e-12)
+    provenance = rib_factor_table_dict(grid, date="2026-01-01")["provenance"]
+    assert "Coulomb friction mu = 0" in provenance["geometry"]["contact"]
+    assert "finite strain" in provenance["element"]
+    with pytest.raises(TreadexError, match="model"):
+        compute_rib_factor_grid(model="nonlinear")
