@@ -2,6 +2,8 @@
 
 Default meshes (static 0.01 in, dynamic C/(16 f) = 0.055 in); imports and a
 warm-up run are excluded; the best of ``--repeat`` runs is reported. Goal: < 5 s each.
+Issue 25: one finite-strain Fig. 8 solve (default section and mesh, 10 % compression, μ = 0.6, the
+μ that slides part of the contact), goal < 60 s, timed once after its warm-up.
 
     .venv/bin/python tests/benchmarks/bench_tread_fe.py [--json] [--repeat 2]
 """
@@ -14,6 +16,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
+from core.mechanics import finite_strain  # noqa: E402
 from core.mechanics.fe_dynamic import tread_frf  # noqa: E402
 from core.mechanics.fe_static import rib_analysis  # noqa: E402
 from core.mechanics.section import TreadSection  # noqa: E402
@@ -36,6 +39,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     static_s, rib = _best(lambda: rib_analysis(TreadSection(rib_ratio=0.5)), args.repeat)
     dynamic_s, frf = _best(tread_frf, args.repeat)
+    finite_s, block = _best(lambda: finite_strain.single_block(friction=0.6), 1)
     report = {
         "static_rib_analysis_s": round(static_s, 3),
         "static_rib_factor": round(rib.rib_factor, 4),
@@ -43,6 +47,11 @@ def main(argv=None):
         "dynamic_degrees_of_freedom": frf.degrees_of_freedom,
         "dynamic_peak_frequency_hz": frf.peak_frequency,
         "goal_s": 5.0,
+        "finite_strain_fig8_s": round(finite_s, 3),
+        "finite_strain_edge_ratio": round(block.result.edge_to_centre_ratio, 4),
+        "finite_strain_load_steps": len(block.steps),
+        "finite_strain_newton_iterations": sum(step.iterations for step in block.steps),
+        "finite_strain_goal_s": 60.0,
     }
     if args.json:
         print(json.dumps(report, indent=2))
@@ -51,6 +60,9 @@ def main(argv=None):
         print(f"dynamic analysis, 128 Newmark steps           {dynamic_s:6.2f} s   "
               f"{frf.degrees_of_freedom} DOF, FRF peak {frf.peak_frequency:g} Hz")
         print("goal: < 5 s each")
+        print(f"finite-strain Fig. 8 block (10 %, μ = 0.6)     {finite_s:6.2f} s   "
+              f"edge ratio {block.result.edge_to_centre_ratio:.4f}, {len(block.steps)} load steps, "
+              f"{report['finite_strain_newton_iterations']} Newton iterations   goal: < 60 s")
     return 0
 
 
