@@ -44,7 +44,15 @@ import numpy as np
 from .._checks import positive_scalar
 from ..errors import TreadexError
 from .contact_friction import friction_coefficient, road_contact
-from .fe_static import EDGE_BAND, STATIC_ELEMENT_SIZE, CarcassLineStress, RibResult, SingleBlockResult, rib_nodes
+from .fe_static import (
+    EDGE_BAND,
+    STATIC_ELEMENT_SIZE,
+    CarcassLineStress,
+    RibResult,
+    SingleBlockResult,
+    StressField,
+    rib_nodes,
+)
 from .hyperelastic import rubber, stress_and_tangent
 from .section import TreadSection, mesh_block_on_base, mesh_rib_cell
 
@@ -323,6 +331,24 @@ def bonded_line_pressure(solution, boundary="carcass"):
     return x[order], pressure[order]
 
 
+def stress_field(solution, material):
+    """Compressive Cauchy stress −σ_yy [Pa] at the reference vertices, L2-projected, for plots.
+
+    σ = P Fᵀ / J at the quadrature points, projected onto the scalar Q2 space.
+    """
+    from skfem import Basis, ElementQuad2
+
+    basis = solution.basis
+    F = basis.interpolate(solution.displacement).grad + np.eye(2)[:, :, None, None]
+    p = np.asarray(solution.pressure_basis.interpolate(solution.pressure_field))
+    P, _, _, J = stress_and_tangent(material, F, p)
+    sigma_yy = np.einsum("j...,j...->...", P[1], F[1]) / J
+    scalar = Basis(basis.mesh, ElementQuad2(), quadrature=basis.quadrature)
+    pressure = scalar.project(-sigma_yy)[scalar.nodal_dofs[0]]
+    mesh = basis.mesh
+    return StressField(mesh.p.copy(), mesh.t.copy(), pressure, solution.displacement[basis.nodal_dofs])
+
+
 @dataclass(frozen=True)
 class FiniteStrainResult:
     """A finite-strain analysis of a tread section: the paper's figure and how it was reached."""
@@ -348,18 +374,19 @@ def _checked(section, element_size, compression, friction, steps):
     return size, ratio, friction_coefficient(friction), count
 
 
-def _solve_section(section_mesh, section, ratio, friction, model, share, count):
+def _solve_section(section_mesh, section, ratio, friction, model, share, count, field=False):
     material = rubber(section.modulus, section.poisson_ratio, model, share)
     solution = solve_contact(section_mesh.mesh, material, constraints=[("carcass", "all"), ("symmetry", "x")],
                              contact="contact", road_y0=section.contact_height,
                              indentation=ratio * section.tread_height, friction=friction, steps=count)
     x, pressure = bonded_line_pressure(solution)
-    return solution, CarcassLineStress(x, pressure, ratio * section.tread_height)
+    return (solution, CarcassLineStress(x, pressure, ratio * section.tread_height),
+            stress_field(solution, material) if field else None)
 
 
 def single_block(section=None, element_size=STATIC_ELEMENT_SIZE, compression=DEFAULT_COMPRESSION,
                  friction=math.inf, model="neo-hookean", mooney_rivlin_share=0.0, steps=None,
-                 edge_band=EDGE_BAND):
+                 edge_band=EDGE_BAND, field=False):
     """Square-edged block pressed by a rigid road with Coulomb friction (paper Fig. 8), finite strain.
 
     The geometry, mesh and edge band are those of :func:`core.mechanics.fe_static.single_block`.
@@ -382,6 +409,8 @@ def single_block(section=None, element_size=STATIC_ELEMENT_SIZE, compression=DEF
         Load steps; default one per 2.5 % of compression, at least 2.
     edge_band : float, default 0.06 in
         Width of the edge band whose mean is the edge stress [m].
+    field : bool, default False
+        Also compute the stress field (``result.result.field``, Cauchy −σ_yy over the reference mesh).
 
     Returns
     -------
@@ -395,19 +424,20 @@ def single_block(section=None, element_size=STATIC_ELEMENT_SIZE, compression=DEF
     if band >= edge:
         raise TreadexError(f"edge_band: must be < half the block width {edge:g} m, got {band!r} m")
     mesh = mesh_block_on_base(section, min(size, band), base_depth=0.0)
-    solution, carcass = _solve_section(mesh, section, ratio, friction, model, mooney_rivlin_share, count)
+    solution, carcass, stress = _solve_section(mesh, section, ratio, friction, model, mooney_rivlin_share, count,
+                                               field)
     vertices = carcass.x[::2]
     inner = vertices[np.argmin(np.abs(vertices - (edge - band)))]
     edge_pressure = carcass.mean(inner, edge)
     centre_pressure = float(carcass.at(0.0)[0])
     result = SingleBlockResult(carcass=carcass, block_edge_x=edge, edge_band=float(edge - inner),
                                edge_pressure=edge_pressure, centre_pressure=centre_pressure,
-                               edge_to_centre_ratio=edge_pressure / centre_pressure)
+                               edge_to_centre_ratio=edge_pressure / centre_pressure, field=stress)
     return FiniteStrainResult(result, friction, ratio, model, solution.steps, solution)
 
 
 def rib_analysis(section=None, element_size=STATIC_ELEMENT_SIZE, compression=DEFAULT_COMPRESSION,
-                 friction=math.inf, model="neo-hookean", mooney_rivlin_share=0.0, steps=None):
+                 friction=math.inf, model="neo-hookean", mooney_rivlin_share=0.0, steps=None, field=False):
     """Two blocks joined by a non-contacting rib (paper Fig. 9-11), finite strain with friction.
 
     The cell, nodes and rib factor are those of :func:`core.mechanics.fe_static.rib_analysis`.
@@ -428,6 +458,8 @@ def rib_analysis(section=None, element_size=STATIC_ELEMENT_SIZE, compression=DEF
         C₀₁/(C₁₀ + C₀₁) [-].
     steps : int, optional
         Load steps.
+    field : bool, default False
+        Also compute the stress field (``result.result.field``).
 
     Returns
     -------
@@ -437,11 +469,12 @@ def rib_analysis(section=None, element_size=STATIC_ELEMENT_SIZE, compression=DEF
     section = TreadSection() if section is None else section
     size, ratio, friction, count = _checked(section, element_size, compression, friction, steps)
     mesh = mesh_rib_cell(section, size)
-    solution, carcass = _solve_section(mesh, section, ratio, friction, model, mooney_rivlin_share, count)
+    solution, carcass, stress = _solve_section(mesh, section, ratio, friction, model, mooney_rivlin_share, count,
+                                               field)
     nodes = rib_nodes(section)
     node_pressure = carcass.at(nodes)
     mean = carcass.mean(mesh.block_edge_x, mesh.block_centre_x)
     result = RibResult(carcass=carcass, node_x=nodes, node_pressure=node_pressure,
                        normalised_stress=node_pressure / node_pressure[1:].min(), mean_contact_pressure=mean,
-                       rib_factor=float(node_pressure[0] / mean))
+                       rib_factor=float(node_pressure[0] / mean), field=stress)
     return FiniteStrainResult(result, friction, ratio, model, solution.steps, solution)

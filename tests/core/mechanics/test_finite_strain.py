@@ -233,3 +233,14 @@ def test_coulomb_return_mapping():
 def test_bad_input_is_refused(kwargs, match):
     with pytest.raises(TreadexError, match=match):
         fs.single_block(TreadSection(), element_size=COARSE, **kwargs)
+
+
+def test_stress_field_of_a_small_compression_is_the_linear_field():
+    section = TreadSection(rib_ratio=0.5)
+    finite = fs.rib_analysis(section, COARSE, compression=1e-4, friction=1e3, steps=1, field=True).result.field
+    linear = fe_static.rib_analysis(section, COARSE, compression=1e-4 * section.tread_height, field=True).field
+    np.testing.assert_allclose(finite.vertices, linear.vertices)
+    # the two differ at the re-entrant rib/block corners (singular, and the mixed pressure is smoother there)
+    difference = np.abs(finite.pressure - linear.pressure)
+    assert np.percentile(difference, 90) < 0.05 * np.abs(linear.pressure).max()
+    np.testing.assert_allclose(finite.displacement, linear.displacement, atol=0.02 * np.abs(linear.displacement).max())
