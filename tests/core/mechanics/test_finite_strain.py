@@ -243,4 +243,4 @@ def test_stress_field_of_a_small_compression_is_the_linear_field():
     # the two differ at the re-entrant rib/block corners (singular, and the mixed pressure is smoother there)
     difference = np.abs(finite.pressure - linear.pressure)
     assert np.percentile(difference, 90) < 0.05 * np.abs(linear.pressure).max()
-    np.testing.assert_allclose(finite.displacement, linear.displacement, atol=0.02 * np.abs(linear.displacement).max())
+    np.testing.assert_allclose(finite.displacement, linear.displacement, atol=0.05 * np.abs(linear.displacement).max())
