@@ -36,6 +36,7 @@ every call (cached or not) and lists them in :attr:`Simulation.notes`, so the sa
 design always says the same things.
 """
 
+import math
 import warnings
 from dataclasses import dataclass, field
 
@@ -423,11 +424,21 @@ def _mechanics(inputs):
     with captured(record=True) as caught:
         warnings.simplefilter("always")
         section = mechanics.section
-        single = single_block(section, element_size=mechanics.element_size, field=True)
-        rib = rib_analysis(section, element_size=mechanics.element_size, field=True)
+        if mechanics.model == "finite-strain":
+            from .mechanics import finite_strain
+
+            road = {"compression": mechanics.compression,
+                    "friction": math.inf if mechanics.friction is None else mechanics.friction}
+            single = finite_strain.single_block(section, mechanics.element_size, field=True, **road).result
+            rib = finite_strain.rib_analysis(section, mechanics.element_size, field=True, **road).result
+            static_model = f"finite strain, μ = {road['friction']:g}, {100 * mechanics.compression:g} % compression"
+        else:
+            single = single_block(section, element_size=mechanics.element_size, field=True)
+            rib = rib_analysis(section, element_size=mechanics.element_size, field=True)
+            static_model = "linear"
         frf = tread_frf(section, steps=mechanics.steps, upper_frequency=mechanics.upper_frequency)
     notes = tuple(sorted({str(w.message).splitlines()[0] for w in caught}))
-    return MechanicsSolution(section=section, single=single, rib=rib, frf=frf, notes=notes)
+    return MechanicsSolution(section=section, single=single, rib=rib, frf=frf, notes=notes, static_model=static_model)
 
 
 def _contact_comparison(inputs):
@@ -619,6 +630,8 @@ class MechanicsSolution:
         The transient FRF at the carcass line (Fig. 4-6).
     notes : tuple of str
         The solver's warnings.
+    static_model : str
+        How the static analyses were made: "linear", or "finite strain, μ = …, … % compression".
     """
 
     section: object
@@ -626,3 +639,4 @@ class MechanicsSolution:
     rib: object
     frf: object
     notes: tuple = ()
+    static_model: str = "linear"

@@ -473,6 +473,15 @@ class MechanicsDesign(Section):
     upper_frequency: float = setting(paper.UPPER_FREQUENCY, "Hz", low=0.0, low_open=True, soft=(500.0, 5000.0),
                                      label="Upper frequency", app="advanced",
                                      doc="Upper frequency of interest f (Eq. 2-3).")
+    model: str = setting("linear", kind=str, choices=("linear", "finite-strain"), label="Static model", app="basic",
+                         doc="Static FE: linear with imposed contact, or finite strain pressed by a rigid road with "
+                             "Coulomb friction.")
+    friction: float = setting(None, low=0.0, optional=True, soft=(0.0, 2.0), step=0.05, label="Friction μ",
+                              app="basic", shown=1.0,
+                              doc="Coulomb coefficient of the finite-strain road contact; none: no slip.")
+    compression: float = setting(0.10, low=0.0, high=0.5, low_open=True, high_open=True, soft=(0.01, 0.3), step=0.01,
+                                 label="Compression", app="basic",
+                                 doc="Road displacement of the finite-strain model over the tread height.")
 
 
 @dataclass(frozen=True)

@@ -95,7 +95,8 @@ class MechanicsView(TabView):
                 f"Rib factor **{rib.rib_factor:.3f}** (paper: 0.95 for closely spaced elements, 0.6 for low ribs); "
                 f"edge/centre **{single.edge_to_centre_ratio:.3f}** (paper ~1.25, square edges, no undertread); FRF "
                 f"peak {frf.peak_frequency:.0f} Hz vs rod {frf.rod_frequency:.0f} Hz (resolution "
-                f"{frf.frequency_resolution:.0f} Hz). Solver notes: {notes}.", sizing_mode="stretch_width"),
+                f"{frf.frequency_resolution:.0f} Hz). Static model: {result.static_model}. Solver notes: {notes}.",
+                sizing_mode="stretch_width"),
         ]
 
     def __panel__(self):

@@ -357,3 +357,17 @@ def test_the_zone_history_plot_follows_a_new_load_and_a_zone_added_later():
     view.zones = [*view.zones, "band_1"]
     plot.refresh()
     assert figure.y_range.end >= top()
+
+
+def test_mechanics_tab_solves_the_finite_strain_model_through_the_job_runner():
+    from dashboard.views import MechanicsView
+
+    state = AppState()
+    view = MechanicsView(state)
+    state.mechanics.param.update(element_size=1.016, steps=32, model="finite-strain", friction=0.0, compression=0.05)
+    assert state.design.mechanics.model == "finite-strain" and state.design.mechanics.friction == 0.0
+    assert view.solve()  # a job of the session's runner (unserved: run to its end)
+    result = state.mechanics_result
+    assert result.static_model == "finite strain, μ = 0, 5 % compression"
+    assert "Static model: finite strain, μ = 0, 5 % compression" in view._plots.objects[6].object
+    assert result.single.edge_to_centre_ratio > 1.0  # frictionless on the 0.08 in undertread (linear slip: 1.08)
