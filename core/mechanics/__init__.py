@@ -4,14 +4,18 @@
 :mod:`~core.mechanics.section` the section geometry and meshes,
 :mod:`~core.mechanics.fe_static` the carcass-line stress and rib factors,
 :mod:`~core.mechanics.fe_dynamic` the transient FRF, :mod:`~core.mechanics.plane_strain`
-the scikit-fem assembly, and :mod:`~core.mechanics.rib_table` the FE rib-factor table.
+the scikit-fem assembly, and :mod:`~core.mechanics.rib_table` the FE rib-factor table;
+:mod:`~core.mechanics.finite_strain` the finite-strain block and rib cell pressed by a rigid road with Coulomb
+friction (rubber in :mod:`~core.mechanics.hyperelastic`, contact in :mod:`~core.mechanics.contact_friction`), and
+:mod:`~core.mechanics.figure_tables` the paper's Fig. 8-11 from it.
 """
 
 import lazy_loader as _lazy
 
 __getattr__, __dir__, __all__ = _lazy.attach(
     __name__,
-    submodules=["dynamics", "fe_dynamic", "fe_static", "plane_strain", "rib_table", "section"],
+    submodules=["contact_friction", "dynamics", "fe_dynamic", "fe_static", "figure_tables", "finite_strain",
+                "hyperelastic", "plane_strain", "rib_table", "section"],
     submod_attrs={
         "dynamics": ["TreadDiscretisation", "discretise", "element_size", "frequency_resolution",
                      "nyquist_frequency", "rod_natural_frequencies", "spectral_lines", "time_increment",
