@@ -52,9 +52,11 @@ class ContactState:
     d_tangential_dx: np.ndarray  #: ∂t_T/∂u_x [Pa/m]
     d_tangential_dy: np.ndarray  #: ∂t_T/∂u_y [Pa/m]
     slipping: np.ndarray  #: bool, in contact and sliding
+    direction: np.ndarray  #: sign of the trial traction (the slip direction where sliding) [-]
 
 
-def road_contact(x, y, road_y, previous_x, previous_tangential, friction, normal_penalty, tangential_penalty):
+def road_contact(x, y, road_y, previous_x, previous_tangential, friction, normal_penalty, tangential_penalty,
+                 frozen=None):
     """Penalty normal pressure and Coulomb return mapping at quadrature points.
 
     Parameters
@@ -69,6 +71,9 @@ def road_contact(x, y, road_y, previous_x, previous_tangential, friction, normal
         Coulomb coefficient μ in [0, ∞] [-].
     normal_penalty, tangential_penalty : float
         ε_N and ε_T [Pa/m].
+    frozen : (numpy.ndarray, numpy.ndarray), optional
+        Stick/slip status (bool, slipping) and slip direction (±1) to keep instead of deciding them: the
+        solver freezes them when Newton cycles between stick and slip at the slip front.
 
     Returns
     -------
@@ -79,13 +84,15 @@ def road_contact(x, y, road_y, previous_x, previous_tangential, friction, normal
     normal = np.where(touching, normal_penalty * gap, 0.0)
     d_normal = np.where(touching, normal_penalty, 0.0)
     trial = np.where(touching, previous_tangential + tangential_penalty * (x - previous_x), 0.0)
+    direction = np.sign(trial)
     if math.isinf(friction):
         slipping = np.zeros_like(touching)
+    elif frozen is not None:
+        slipping, direction = touching & frozen[0], np.where(frozen[0], frozen[1], direction)
     else:
         slipping = touching & (np.abs(trial) > friction * normal)
-    direction = np.sign(trial)
     mu = 0.0 if math.isinf(friction) else friction
     tangential = np.where(slipping, mu * normal * direction, trial)
     d_tx = np.where(touching & ~slipping, tangential_penalty, 0.0)
     d_ty = np.where(slipping, mu * normal_penalty * direction, 0.0)
-    return ContactState(normal, tangential, d_normal, d_tx, d_ty, slipping)
+    return ContactState(normal, tangential, d_normal, d_tx, d_ty, slipping, direction)

@@ -67,6 +67,10 @@ PENALTY_FACTOR = 1e3
 NEWTON_TOLERANCE = 1e-7
 #: Newton iterations before a load step is halved.
 NEWTON_ITERATIONS = 25
+#: Iterations after which a cycling stick/slip status is frozen, and the share of the largest friction traction
+#: by which a frozen stick point may then exceed Coulomb's cone μ t_N [-].
+FREEZE_AFTER = 10
+CONE_TOLERANCE = 0.02
 #: Tangential penalty over the normal one: a full share (1) makes Newton cycle between stick and slip
 #: at the slip front; 0.03 converges over μ = 0.3-1 and keeps the small-strain grip result within
 #: 0.5 % of the linear no-slip model (tests).
@@ -87,6 +91,7 @@ class LoadStep:
     residual: float  #: final free-DOF residual over the largest nodal force [-]
     max_penetration: float  #: largest penetration into the road [m]
     slip_fraction: float  #: share of the contact length that slides [-]
+    cone_violation: float = 0.0  #: stick traction beyond μ t_N over the largest μ t_N, if the status was frozen [-]
 
 
 @dataclass(frozen=True)
@@ -219,7 +224,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
     log = []
     state = None
 
-    def residual_and_state(u, p, road_y):
+    def residual_and_state(u, p, road_y, frozen=None):
         uq, pq = ub.interpolate(u), pb.interpolate(p)
         F = uq.grad + np.eye(2)[:, :, None, None]
         P, A, G, J = stress_and_tangent(material, F, np.asarray(pq))
@@ -229,7 +234,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
         if fb is not None:
             cu = np.asarray(fb.interpolate(u))
             contact_state = road_contact(X[0] + cu[0], X[1] + cu[1], road_y, history_x, history_t, friction,
-                                         penalty, TANGENTIAL_SHARE * penalty)
+                                         penalty, TANGENTIAL_SHARE * penalty, frozen)
             f_c = asm(contact_force, fb, tn=contact_state.normal, tt=contact_state.tangential)
         return (P, A, G, J), f_int, f_vol, contact_state, f_c
 
@@ -251,9 +256,14 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
         ahead = (level - done) / (done - previous_done) if done > 0 else 0.0
         trial_u, trial_p = u + ahead * (u - previous_u), p + ahead * (p - previous_p)
         trial_u[fixed[fixed < nu_]] = level * target[fixed[fixed < nu_]]
-        converged = False
+        converged, frozen, violation, last_slipping = False, None, 0.0, None
         for iteration in range(1, NEWTON_ITERATIONS + 1):
-            (P, A, G, J), f_int, f_vol, contact_state, f_c = residual_and_state(trial_u, trial_p, road_y)
+            (P, A, G, J), f_int, f_vol, contact_state, f_c = residual_and_state(trial_u, trial_p, road_y, frozen)
+            if frozen is None and fb is not None and iteration == FREEZE_AFTER:
+                # cycling at the slip front: points that slid in either of the last two iterations keep sliding
+                # (a sliding point's traction lies on Coulomb's cone); the others' is checked against it below
+                frozen = (contact_state.slipping | last_slipping, contact_state.direction.copy())
+            last_slipping = None if contact_state is None else contact_state.slipping.copy()
             if np.any(J <= 0):
                 break
             R = np.concatenate([f_int + f_c, f_vol])
@@ -262,6 +272,11 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
             volume_error = np.abs(f_vol / cell_volume).max()
             if iteration > 1 and error < NEWTON_TOLERANCE and volume_error < NEWTON_TOLERANCE:
                 converged = True
+                if frozen is not None and not math.isinf(friction):
+                    cone = friction * contact_state.normal
+                    excess = np.where(~contact_state.slipping, np.abs(contact_state.tangential) - cone, 0.0)
+                    violation = float(max(excess.max(), 0.0) / max(cone.max(), 1e-300))
+                    converged = violation <= CONE_TOLERANCE
                 break
             K = tangent(A, G, contact_state)
             delta = spsolve(K[free][:, free], -R[free])
@@ -293,7 +308,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
             history_x[...] = X[0] + cu[0]
             history_t[...] = state.tangential
         log.append(LoadStep(level * indentation, road_force, road_shear, base_reaction, iteration,
-                            float(error), penetration, slip))
+                            float(error), penetration, slip, violation))
         step = min(step * 2, 1.0 / int(steps))
     if fb is None:
         cx = cc = cw = cn = ct = np.zeros(0)

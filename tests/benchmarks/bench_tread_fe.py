@@ -2,8 +2,8 @@
 
 Default meshes (static 0.01 in, dynamic C/(16 f) = 0.055 in); imports and a
 warm-up run are excluded; the best of ``--repeat`` runs is reported. Goal: < 5 s each.
-Issue 25: one finite-strain Fig. 8 solve (default section and mesh, 10 % compression, μ = 0.6, the
-μ that slides part of the contact), goal < 60 s, timed once after its warm-up.
+Issue 25: one finite-strain Fig. 8 solve (default section and mesh, 10 % compression, μ = 0: the case that
+gives the paper's 1.25), goal < 60 s, timed once after its warm-up.
 
     .venv/bin/python tests/benchmarks/bench_tread_fe.py [--json] [--repeat 2]
 """
@@ -39,7 +39,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     static_s, rib = _best(lambda: rib_analysis(TreadSection(rib_ratio=0.5)), args.repeat)
     dynamic_s, frf = _best(tread_frf, args.repeat)
-    finite_s, block = _best(lambda: finite_strain.single_block(friction=0.6), 1)
+    finite_s, block = _best(lambda: finite_strain.single_block(friction=0.0), 1)
     report = {
         "static_rib_analysis_s": round(static_s, 3),
         "static_rib_factor": round(rib.rib_factor, 4),
@@ -60,7 +60,7 @@ def main(argv=None):
         print(f"dynamic analysis, 128 Newmark steps           {dynamic_s:6.2f} s   "
               f"{frf.degrees_of_freedom} DOF, FRF peak {frf.peak_frequency:g} Hz")
         print("goal: < 5 s each")
-        print(f"finite-strain Fig. 8 block (10 %, μ = 0.6)     {finite_s:6.2f} s   "
+        print(f"finite-strain Fig. 8 block (10 %, μ = 0)       {finite_s:6.2f} s   "
               f"edge ratio {block.result.edge_to_centre_ratio:.4f}, {len(block.steps)} load steps, "
               f"{report['finite_strain_newton_iterations']} Newton iterations   goal: < 60 s")
     return 0

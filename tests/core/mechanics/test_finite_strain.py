@@ -244,3 +244,13 @@ def test_stress_field_of_a_small_compression_is_the_linear_field():
     difference = np.abs(finite.pressure - linear.pressure)
     assert np.percentile(difference, 90) < 0.05 * np.abs(linear.pressure).max()
     np.testing.assert_allclose(finite.displacement, linear.displacement, atol=0.05 * np.abs(linear.displacement).max())
+
+
+def test_a_frozen_status_is_kept_by_the_return_mapping():
+    x, y = np.array([1e-7, 1e-6]), np.full(2, 1e-6)
+    free = road_contact(x, y, 0.0, np.zeros(2), np.zeros(2), 0.5, 1e9, 1e9)
+    assert free.slipping.tolist() == [False, True]
+    frozen = road_contact(x, y, 0.0, np.zeros(2), np.zeros(2), 0.5, 1e9, 1e9,
+                          frozen=(np.array([True, False]), np.array([-1.0, 1.0])))
+    assert frozen.slipping.tolist() == [True, False]
+    np.testing.assert_allclose(frozen.tangential, [-500.0, 1e3])  # slides against the kept direction; sticks
