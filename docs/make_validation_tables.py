@@ -1,6 +1,6 @@
 """Print the finite-strain Fig. 8 and Fig. 9-11 tables of docs/validation.md.
 
-Run from the repository root: ``python docs/make_validation_tables.py [ELEMENT_IN]`` (default 0.02 in,
+Run from the repository root: ``python docs/make_validation_tables.py [ELEMENT_IN]`` (default 0.04 in,
 the mesh of the documented tables). tests/core/mechanics/test_figure_tables.py reruns the tables on a
 coarse mesh and holds them to the documented figures.
 """
@@ -11,7 +11,7 @@ from core.mechanics.figure_tables import edge_ratio_table, markdown, rib_factor_
 from core.units import INCH
 
 #: Element size of the documented tables [in].
-DOCUMENTED_ELEMENT_IN = 0.02
+DOCUMENTED_ELEMENT_IN = 0.04
 
 
 def main(element_in=DOCUMENTED_ELEMENT_IN):

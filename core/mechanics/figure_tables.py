@@ -11,6 +11,7 @@ import math
 
 import pandas as pd
 
+from ..errors import TreadexError
 from ..units import INCH
 from . import fe_static
 from . import finite_strain as fs
@@ -28,6 +29,16 @@ RIB_RATIOS = (0.25, 0.5, 0.75)
 
 def _label(mu):
     return "inf" if math.isinf(mu) else f"{mu:g}"
+
+
+def _solved(function, *args, **kwargs):
+    """The result, or None where Newton did not converge (the table shows NaN: no figure is made up)."""
+    try:
+        return function(*args, **kwargs).result
+    except TreadexError as error:
+        if "did not converge" not in str(error):
+            raise
+        return None
 
 
 def edge_ratio_table(section=None, element_size=fs.STATIC_ELEMENT_SIZE, frictions=FRICTIONS,
@@ -57,8 +68,8 @@ def edge_ratio_table(section=None, element_size=fs.STATIC_ELEMENT_SIZE, friction
         for compression in compressions:
             row = {"undertread_in": round(depth / INCH, 4), "compression": compression}
             for mu in frictions:
-                result = fs.single_block(case, element_size, compression=compression, friction=mu)
-                row[f"mu={_label(mu)}"] = result.result.edge_to_centre_ratio
+                result = _solved(fs.single_block, case, element_size, compression=compression, friction=mu)
+                row[f"mu={_label(mu)}"] = math.nan if result is None else result.edge_to_centre_ratio
             row["linear grip"], row["linear slip"] = grip, slip
             rows.append(row)
     return pd.DataFrame(rows).set_index(["undertread_in", "compression"])
@@ -94,8 +105,8 @@ def rib_factor_table(section=None, element_size=fs.STATIC_ELEMENT_SIZE, friction
         case = dataclasses.replace(section, rib_ratio=float(ratio), groove_spacing=float(spacing))
         row = {"rib_ratio": ratio}
         for mu in frictions:
-            row[f"mu={_label(mu)}"] = fs.rib_analysis(case, element_size, compression=compression,
-                                                      friction=mu).result.rib_factor
+            result = _solved(fs.rib_analysis, case, element_size, compression=compression, friction=mu)
+            row[f"mu={_label(mu)}"] = math.nan if result is None else result.rib_factor
         row["linear grip"], row["linear slip"] = (fe_static.rib_analysis(case, element_size, grip=g).rib_factor
                                                   for g in (True, False))
         rows.append(row)
