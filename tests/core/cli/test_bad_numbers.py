@@ -49,11 +49,14 @@ BASES = {
     "sweep": ["summer-4rib", "--element-mm", "4", "--load-n", "4000", "--speed-kmh", "80", "--vary", "road.seed=1",
               "--json"],  # one point: it runs in this process
     "response": ["summer-4rib", "--element-mm", "4", "--load-n", "4000", "--speed-kmh", "80", "--json"],
+    "listen": ["summer-4rib", "--element-mm", "4", "--load-n", "4000", "--speed-kmh", "80", "--seconds", "0.2",
+               "--out", "t.wav", "--json"],
 }
 #: ``report`` shares its design options with ``design`` and ``roll`` (and writes a 3 MB page when it runs).
 SHARED = {"report": "roll"}
-#: ``sweep`` and ``response`` add their own options to those of ``roll``: only their own are tried.
-EXTENDS = {"sweep": "roll", "response": "roll"}
+#: ``sweep`` and ``response`` add their own options to those of ``roll``, and ``listen`` to those of ``roll`` and
+#: ``response`` (the belt's): only their own are tried.
+EXTENDS = {"sweep": ("roll",), "response": ("roll",), "listen": ("roll", "response")}
 
 
 def _commands(parser, prefix=""):
@@ -73,8 +76,8 @@ def numeric_options():
     for command, parser in parsers.items():
         if command == "serve" or command in SHARED:
             continue
-        inherited = {o for a in parsers[EXTENDS[command]]._actions for o in a.option_strings} \
-            if command in EXTENDS else set()
+        inherited = {o for parent in EXTENDS.get(command, ()) for a in parsers[parent]._actions
+                     for o in a.option_strings}
         for action in parser._actions:
             if action.option_strings and action.type is not None and action.nargs is None \
                     and getattr(action.type, "__name__", "") not in ("str", "lower") \
