@@ -352,7 +352,9 @@ class AppState(param.Parameterized):
             if str(filename).lower().endswith(".npz"):
                 tread = TreadDesign.from_saved(filename, data)
             else:
-                tread = TreadDesign.from_image(filename, data, **self.tread.image_settings())
+                # the method a user chose carries over; a library pattern's own does not (an upload's default: auto)
+                settings = {**self.tread.image_settings(), "method": self.design.tread.method}
+                tread = TreadDesign.from_image(filename, data, **settings)
         except TreadexError as exc:
             return self._refuse(exc)
         previous = self.selected_region

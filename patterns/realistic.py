@@ -71,7 +71,8 @@ def _jpeg(grey, quality):
 
 
 def photo_like(truth, seed=0, rotation_deg=3.0, margin_px=24, gradient=0.6, vignetting=0.35, noise=0.04,
-               blur_px=1.0, jpeg_quality=75, contact_grey=0.8, groove_grey=0.25, background_grey=0.1):
+               blur_px=1.0, jpeg_quality=75, contact_grey=0.8, groove_grey=0.25, background_grey=0.1, shadow=0.0,
+               shadow_edge=0.03):
     """A photograph-like image of a binary tread.
 
     Parameters
@@ -90,6 +91,11 @@ def photo_like(truth, seed=0, rotation_deg=3.0, margin_px=24, gradient=0.6, vign
     vignetting : float
         Light falling off with the squared distance from the centre: the corners get
         1 − ``vignetting`` [-].
+    shadow : float
+        A dark lower third (the tread's own shadow, a hand): below two thirds of the height the light
+        falls to 1 − ``shadow`` of the rest [-].
+    shadow_edge : float
+        Width of the shadow's soft edge (a logistic step), as a share of the height [-].
     noise : float
         Standard deviation of the sensor noise [grey levels, 0-1].
     blur_px : float
@@ -112,6 +118,8 @@ def photo_like(truth, seed=0, rotation_deg=3.0, margin_px=24, gradient=0.6, vign
     y, x = np.mgrid[0:rows, 0:cols]
     u, v = x / max(cols - 1, 1), y / max(rows - 1, 1)
     light = (1 - gradient * u) * (1 - vignetting * ((u - 0.5) ** 2 + (v - 0.5) ** 2) * 2)
+    if shadow:
+        light = light * (1 - shadow / (1 + np.exp(-(v - 2 / 3) / shadow_edge)))
     grey = ndimage.gaussian_filter(scene * light, blur_px) if blur_px else scene * light
     grey = grey + noise * rng.standard_normal(grey.shape)
     return RealisticImage(pixels=_jpeg(grey, jpeg_quality), truth=np.asarray(truth, dtype=bool),

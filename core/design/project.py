@@ -14,6 +14,8 @@ app, the command line, the report and scripts.
 format (version 2; version 1 files, written by the app before designs existed,
 are read too). Its canonical form leaves out every field at its default.
 ``design.key`` is a SHA-256 of that canonical JSON and the input files' bytes.
+An uploaded image's segmentation defaults to ``auto`` and is always written; a file
+whose upload names no method was written before that, and reads as ``otsu``.
 """
 
 import dataclasses
@@ -30,6 +32,7 @@ from ..jsonfile import parse_json
 from ..rolling.run import TreadCompound
 from .fileformat import FORMAT, MAX_NESTING, MAX_PROJECT_BYTES, VERSION
 from .sections import (
+    SAVED_UPLOAD_METHOD,
     SECTIONS,
     UNIT_SYSTEMS,
     AnalysisDesign,
@@ -135,6 +138,10 @@ class Design:
             from .v1 import v1_to_v2
 
             data = v1_to_v2(data, source)
+        tread = data.get("tread")
+        if isinstance(tread, dict) and tread.get("image") is not None and "method" not in tread:
+            # every file since uploads defaulted to auto names an upload's method: one without it keeps its otsu
+            data = {**data, "tread": {**tread, "method": SAVED_UPLOAD_METHOD}}
         unknown = sorted(set(data) - {"format", "version", "units", *SECTIONS})
         if unknown:
             raise TreadexError(f"{source}: unknown section {unknown[0]!r}; valid: {', '.join(SECTIONS)}")

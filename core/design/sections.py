@@ -68,6 +68,10 @@ BANDS = ("tire_size", "circumference", "image")
 LONGITUDINAL_PROFILES = ("uniform", "parabolic", "power", "half-sine", "trapezoid")
 LATERAL_PROFILES = ("flat", "crowned", "saddle")
 UNIT_SYSTEMS = ("SI", "US")
+#: Segmentation of an uploaded image that names none (a library pattern keeps its own, else otsu).
+UPLOAD_METHOD = "auto"
+#: Segmentation of an uploaded image in a project file that saved none: written before uploads defaulted to auto.
+SAVED_UPLOAD_METHOD = "otsu"
 _MM = 1e-3
 
 
@@ -101,8 +105,8 @@ class TreadDesign(Section):
     method: str = setting(None, kind=str, choices=SEGMENTATION_METHODS, optional=True, label="Segmentation",
                           cli="method", app="basic", shown="otsu",
                           doc="Segmentation: otsu (one global threshold), local (flattened light, Sauvola), ridge "
-                              "(dark groove lines, photographs) or auto (the best by quality); None: the pattern's, "
-                              "else otsu.")
+                              "(dark groove lines, photographs) or auto (the best by quality); None: a library "
+                              "pattern's own, else otsu; an uploaded image's default is auto.")
     threshold: float = setting(None, low=0.0, high=1.0, optional=True, step=0.01, cli="threshold", app="basic",
                                shown=0.5,
                                doc="Grey threshold in [0, 1] separating contact and groove (None: the method's own; "
@@ -143,6 +147,11 @@ class TreadDesign(Section):
     image_pitches: tuple = setting(None, "m", kind="lengths", optional=True,
                                    doc="Lengths of the pitches the image holds.")
     image_pitch_letters: str = setting(None, kind=str, optional=True, doc="Letters of the image's pitches.")
+
+    def __post_init__(self):
+        if self.image is not None and self.method is None:  # a photograph needs more than one threshold
+            object.__setattr__(self, "method", UPLOAD_METHOD)
+        super().__post_init__()
 
     def _check(self):
         sources = [name for name in ("pattern", "image", "saved") if getattr(self, name) is not None]

@@ -524,8 +524,12 @@ def _segment_one(method, grey, opaque, small, flat_small, light_small, k, thresh
         level = float(np.median(surface))
         contact = grey > upsample(surface * light_small, grey.shape, k)
         return (*_cleaned(contact & opaque, cleanup_px, dots), level)
-    level = otsu_threshold(flat_small) if threshold is None else threshold
-    dark = grey <= upsample(np.full(small.shape, level, dtype=np.float32) * light_small, grey.shape, k)
+    if threshold is None:  # dark both for the whole image and for its neighbourhood (a shadow is not a groove)
+        surface = np.minimum(_sauvola(flat_small, None), otsu_threshold(flat_small))
+    else:
+        surface = np.full(small.shape, threshold, dtype=np.float32)
+    level = float(np.median(surface))
+    dark = grey <= upsample(surface * light_small, grey.shape, k)
     pixel = float(np.sqrt(pixel_size[0] * pixel_size[1]))
     grooves = _ridge_grooves(dark, _ridge_support(flat_small, pixel, k), k)
     return (*_cleaned(~grooves & opaque, cleanup_px, dots), float(level))
@@ -585,20 +589,29 @@ def segment(grey, method="otsu", threshold=None, opaque=None, cleanup_px=0, pixe
     light_small = illumination(small)
     flat_small = np.clip(small / light_small, 0, 1)
     candidates = ("otsu", "local", "ridge") if method == "auto" else (method,)
-    found = {}
-    for name in candidates:
+
+    def one(name):
         contact, labels, level = _segment_one(name, grey, opaque, small, flat_small, light_small, k, threshold,
                                               pixel_size, cleanup_px, dotted)
-        found[name] = (contact, labels, level, segmentation_quality(block_mean(contact, k), flat_small))
+        return contact, labels, level, segmentation_quality(block_mean(contact, k), flat_small)
+
+    found = {name: one(name) for name in candidates}
     best = max(entry[3] for entry in found.values())
     chosen = next(name for name in candidates if found[name][3] >= best - QUALITY_TIE)
     contact, labels, level, quality = found[chosen]
     scores = {name: round(entry[3], 6) for name, entry in found.items()}
     if quality < QUALITY_FLOOR:
-        tried = (f"with {chosen}," if len(found) == 1
-                 else "at best: " + ", ".join(f"{n} {s:.2f}" for n, s in scores.items()) + ";")
-        raise TreadexError(f"image: no groove structure found in {source} (quality {quality:.2f} {tried} below "
-                           f"{QUALITY_FLOOR:g}): is it a tread image?")
+        if len(found) == 1:  # the user's one method failed: say whether another would pass
+            others = {name: one(name)[3] for name in METHODS[1:] if name != chosen}
+            closest = max(others, key=others.get)
+            tried = (f"with {chosen}; {closest} {others[closest]:.2f} would pass: `--method {closest}`"
+                     if others[closest] >= QUALITY_FLOOR
+                     else f"with {chosen}; at best {closest} {others[closest]:.2f}, below {QUALITY_FLOOR:g}")
+        else:
+            tried = ("at best: " + ", ".join(f"{n} {s:.2f}" for n, s in scores.items())
+                     + f"; below {QUALITY_FLOOR:g}")
+        raise TreadexError(f"image: no groove structure found in {source} (quality {quality:.2f} {tried}): "
+                           "is it a tread image?")
     return Segmentation(contact=contact, method=chosen, threshold=float(level), quality=float(quality), scores=scores,
                         groove_labels=labels)
 

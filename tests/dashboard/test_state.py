@@ -200,6 +200,16 @@ def test_an_oversized_or_empty_upload_is_refused_before_decoding(state):
     assert state.design is design
 
 
+def test_an_upload_segments_with_auto_unless_a_method_was_chosen(state):
+    assert state.tread.method == "otsu"  # summer-4rib's own, shown
+    assert state.upload_tread_image("mine.png", _png_bytes([100, 300]))
+    assert state.design.tread.method == "auto" and state.tread.method == "auto"
+    state.tread.source = "library"
+    state.tread.method = "ridge"
+    assert state.upload_tread_image("mine.png", _png_bytes([100, 300]))
+    assert state.design.tread.method == "ridge"
+
+
 def test_an_uploaded_png_becomes_the_tread_at_the_shown_scale(state):
     assert state.upload_tread_image("mine.png", _png_bytes([100, 300])) is True
     tread = state.design.tread

@@ -36,6 +36,17 @@ def test_photo_light_falls_off_to_the_right():
     assert contact[:, :10].mean() > 1.5 * contact[:, -10:].mean()
 
 
+def test_photo_shadow_darkens_the_lower_third_only():
+    plain = photo_like(bars(), rotation_deg=0.0, margin_px=0, noise=0.0, jpeg_quality=None, gradient=0.0,
+                       vignetting=0.0).pixels.astype(float)
+    shaded = photo_like(bars(), rotation_deg=0.0, margin_px=0, noise=0.0, jpeg_quality=None, gradient=0.0,
+                        vignetting=0.0, shadow=0.6).pixels.astype(float)
+    rows = plain.shape[0]
+    top, bottom = slice(0, rows // 2), slice(rows * 5 // 6, rows)
+    assert np.abs(shaded[top] - plain[top]).max() <= 1  # an 8-bit level of the logistic's tail
+    np.testing.assert_allclose(shaded[bottom].mean() / plain[bottom].mean(), 0.4, atol=0.02)
+
+
 def test_print_ink_is_dark_and_blotchy():
     found = print_like(bars(), rotation_deg=0.0, margin_px=0, holes=0.0, specks=0.0, paper=0.0, jpeg_quality=None,
                        blur_px=0)

@@ -42,7 +42,7 @@ def test_text_output_names_the_segmentation(tmp_path):
 def test_without_the_options_nothing_is_turned_or_cropped(tmp_path):
     status, out, _ = run("tread", written(tmp_path, "photo", 0.0), "--width-mm", 160, "--json")
     report = json.loads(out)
-    assert status == 0 and report["method"] == "otsu"
+    assert status == 0 and report["method"] in ("local", "ridge")  # an upload's default is auto: not one threshold
     assert report["rotation_deg"] == 0.0 and report["crop_box"] is None
 
 

@@ -31,6 +31,17 @@ def image(kind, rotation_deg=0.0, seed=1, margin_px=20):
     return print_like(contact, seed=seed, rotation_deg=rotation_deg, margin_px=margin_px, dotted=sipes)
 
 
+#: A photograph lit badly: light falling to a quarter across it, strong vignetting, a dark lower third.
+SHADED = {"gradient": 0.75, "vignetting": 0.5, "shadow": 0.6}
+
+
+@functools.lru_cache(maxsize=None)
+def shaded_photo(seed=1):
+    """A photo-like image of the truth in :data:`SHADED` light, neither turned nor framed (the truth's size)."""
+    contact, _ = truth()
+    return photo_like(contact, seed=seed, rotation_deg=0.0, margin_px=0, **SHADED)
+
+
 def iou(a, b):
     """Intersection over union of two boolean arrays."""
     a, b = np.asarray(a, dtype=bool), np.asarray(b, dtype=bool)

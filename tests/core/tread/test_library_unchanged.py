@@ -5,6 +5,10 @@ pattern at 2 mm elements, written once by the pipeline as it was at commit 9de73
 named steps (decode → segment → grid). IT is compared exactly; T, an area average in float32, within
 the float32 round-off of one averaging (:data:`core.tread.grid.ROUND_OFF`), so that the comparison
 holds on any CPU while any change of the steps (a pixel more or less of contact moves T by ~1e-3) fails.
+
+photo-summer's entries were rewritten once, in issue 30, when ``ridge`` began to ask that a groove pixel be dark
+for its neighbourhood too (Sauvola's level), not only for the whole image: its IT stayed the same, and T moved by
+at most 0.06 in 379 of its 79,440 elements (mean error against the summer-4rib truth 0.07800 → 0.07794).
 """
 
 from pathlib import Path
