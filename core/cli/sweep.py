@@ -52,8 +52,9 @@ def register(subparsers):
                        help="scalar metrics to keep, comma-separated (default: all but equilibrium_error and the belt "
                        "response's overall_velocity_level, radiated_power_proxy, spindle_force_peak_frequency)")
     engine = sweep.add_mutually_exclusive_group()
-    engine.add_argument("--workers", type=bounded_int(1, 256),
-                        help="processes of the local Dask cluster (default one per core; 1: in this process)")
+    engine.add_argument("--workers", type=_workers, default="auto",
+                        help="auto (the default: the first point here, then one worker per core when that saves "
+                        "more than their start), 1 (in this process) or N workers of the local engine")
     engine.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, e.g. tcp://host:8786")
     out = parser.add_argument_group("output")
     out.add_argument("--out", metavar="sweep.nc|sweep.zarr", help="write the dataset: .nc (NetCDF) or .zarr")
@@ -62,6 +63,17 @@ def register(subparsers):
     out.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     add_json_option(out)
     parser.set_defaults(run=run)
+
+
+def _workers(text):
+    """argparse type of --workers: auto or a whole number in 1..256."""
+    if str(text).strip() == "auto":
+        return "auto"
+    return _WHOLE(text)
+
+
+_WHOLE = bounded_int(1, 256)
+_workers.__name__ = "auto_or_whole_number"
 
 
 def _axes(args):
@@ -114,6 +126,8 @@ def run(args):
         "dims": {name: int(size) for name, size in dataset["status"].sizes.items()},
         "failed": len(failed),
         "workers": int(dataset.attrs["workers"]),
+        "engine": dataset.attrs["engine"],
+        "engine_reason": dataset.attrs["engine_reason"],
         "resumed": int(dataset.attrs["resumed"]),
         "wall_s": wall,
         "out": args.out,
@@ -128,6 +142,7 @@ def run(args):
     kept = f", {report['resumed']} kept from {args.out}" if args.resume else ""
     print(f"swept {report['points']} points ({dims}{kept}) on {report['workers']} worker(s) in {wall:.3g} s; "
           f"{report['failed']} failed" + (f"; wrote {args.out}" if args.out else ""))
+    print(f"engine {report['engine']}: {report['engine_reason']}")
     table = dataset[["dominant_frequency", "tonal_peak_level", "overall_level"]].to_dataframe() \
         if {"dominant_frequency", "tonal_peak_level", "overall_level"} <= set(dataset) else None
     if table is not None:

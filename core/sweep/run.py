@@ -1,12 +1,18 @@
 """Running a sweep: every point through :func:`core.simulation.simulate`, in this process or on Dask.
 
-The engine is ``dask.distributed``: a ``LocalCluster`` of one process per core,
-or the cluster of a scheduler address (``tcp://host:8786``). What travels:
+Where the points run is :mod:`core.sweep.engine`'s choice: in this process, on the
+local engine (measured fastest on this machine kind), or on the cluster of a scheduler
+address (``tcp://host:8786``, ``dask.distributed``). What travels to a worker process:
 
 - the base design as project JSON *without* its files' bytes (names and SHA-256
   only), and each point's changes as ``{path: SI value}``;
 - the files' bytes (an uploaded tread image, a pressure map, a road file),
-  scattered once to every worker and put back into the design there.
+  scattered once to every worker and put back into the design there;
+- the tread and footprint the first point analysed (their cache entries,
+  :func:`stage_seeds`), so that no worker analyses the tread again.
+
+A local worker gets its share of the points as one task; forked processes start with
+this process's cache, so they need nothing scattered.
 
 Points that differ only in the speed form one task: the method is quasi-static,
 so the roll does not depend on the speed, and :func:`~core.simulation.simulate`
@@ -19,14 +25,15 @@ continues a stopped sweep from what the file holds.
 """
 
 import math
-import os
 import time
 
+from ..cache import RESULTS
 from ..cluster import local_cluster
 from ..design import Design
 from ..errors import TreadexError
 from ..simulation import simulate
 from .dataset import NOT_RUN, OK, build_dataset, check_out_path, finished_points, read_dataset, write_dataset
+from .engine import EngineChoice, checked_workers, choose_engine, shares
 from .metrics import band_centres, checked_metrics, frequency_axis, point_metrics
 from .plan import make_plan, point_design, roll_group
 
@@ -34,6 +41,8 @@ from .plan import make_plan, point_design, roll_group
 SPECTRUM_LINES = 500
 #: How long to try to reach a scheduler address [s].
 CONNECT_TIMEOUT_S = 30.0
+#: Stages whose first-point values travel to the workers (:func:`stage_seeds`).
+SEEDED_STAGES = ("tread", "footprint")
 
 
 def sweep_options(base, metrics=None, zone="leading", bands=True, spectra=False, frequency_step=None):
@@ -77,8 +86,32 @@ def design_from_light(body, files):
     return Design.from_dict(body, source="sweep base")
 
 
-def evaluate_points(body, files, points, options):
-    """Simulate a task's points (one roll group) on a worker: ``[(flat, figures), …]``."""
+def stage_seeds(design, names=SEEDED_STAGES):
+    """``{cache key: cached value}`` of the design's stages ``names`` that this process's cache holds.
+
+    What the first point analysed (the tread above all) travels to the workers with these, so
+    that no worker analyses it again; a point whose stage has another key builds its own.
+    """
+    from ..simulation import STAGES
+    from ..stages import Evaluation
+
+    stages = Evaluation(STAGES, design, RESULTS)
+    seeds = {}
+    for name in names:
+        key = stages.key(name)
+        value = RESULTS.peek(key)
+        if value is not None:
+            seeds[key] = value
+    return seeds
+
+
+def evaluate_points(body, files, points, options, seeds=None):
+    """Simulate a task's points (one roll group, or a worker's share) on a worker: ``[(flat, figures), …]``.
+
+    ``seeds`` (:func:`stage_seeds`) go into the worker's cache first.
+    """
+    for key, value in (seeds or {}).items():
+        RESULTS.get(key, lambda value=value: value)
     base = design_from_light(body, files)
     out = []
     for flat, changes in points:
@@ -97,8 +130,8 @@ def evaluate_points(body, files, points, options):
 
 
 def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=True, spectra=False,
-              frequency_step=None, client=None, workers=None, scheduler=None, out=None, resume=False,
-              progress=None, cancel=None, checkpoint_s=10.0):
+              frequency_step=None, client=None, workers="auto", scheduler=None, out=None, resume=False,
+              progress=None, cancel=None, checkpoint_s=10.0, point_cost=None, engine=None):
     """Simulate a base design at every point of its axes; the results as one xarray Dataset.
 
     Parameters
@@ -123,8 +156,10 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
         Bin width of the kept spectra [Hz] (default the upper frequency / 500).
     client : distributed.Client, optional
         Run on this Dask client.
-    workers : int, optional
-        Processes of a local Dask cluster (default one per core); 1 runs in this process.
+    workers : "auto" or int
+        "auto" (the default): the first point runs in this process, and the rest on one worker
+        per core when the time they would save is more than the engine's start, else here too
+        (:func:`~core.sweep.engine.choose_engine`); 1: in this process; n: n workers of the local engine.
     scheduler : str, optional
         Address of a running Dask scheduler (``tcp://host:8786``).
     out : str or pathlib.Path, optional
@@ -137,12 +172,18 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
         Returns True to stop: the points not finished stay "not run".
     checkpoint_s : float
         Seconds between writes of ``out`` while the sweep runs.
+    point_cost : float, optional
+        What a point costs [s], instead of the first point's time (for ``workers="auto"``).
+    engine : str, optional
+        The local engine (:data:`~core.sweep.engine.LOCAL_ENGINES`; default the measured fastest,
+        :data:`~core.sweep.engine.LOCAL_ENGINE`).
 
     Returns
     -------
     xarray.Dataset
-        See :mod:`core.sweep.dataset`; ``attrs`` also hold ``workers``, ``wall_s`` and
-        ``resumed`` (the finished points kept from ``out``).
+        See :mod:`core.sweep.dataset`; ``attrs`` also hold ``workers``, ``engine`` and
+        ``engine_reason`` (where the points ran, and why), ``wall_s`` and ``resumed`` (the
+        finished points kept from ``out``).
 
     Raises
     ------
@@ -187,8 +228,8 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
 
     last_write = time.perf_counter()
     body, files = light_design(base)
-    stream = _execute(tasks, body, files, options, client, workers, scheduler, cancel)
-    used = next(stream)  # the number of workers, once the engine is up
+    stream = _execute(tasks, body, files, options, client, workers, scheduler, cancel, point_cost, engine)
+    choice = next(stream)  # where the points run, and why
     for finished in stream:
         for flat, figures in finished:
             results[flat] = figures
@@ -199,7 +240,9 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
             write_dataset(build_dataset(plan, results, options), out)
             last_write = time.perf_counter()
     dataset = build_dataset(plan, results, options)
-    dataset.attrs["workers"] = used
+    dataset.attrs["workers"] = choice.workers
+    dataset.attrs["engine"] = choice.engine
+    dataset.attrs["engine_reason"] = choice.reason
     dataset.attrs["resumed"] = resumed
     dataset.attrs["wall_s"] = time.perf_counter() - started
     if out is not None:
@@ -207,47 +250,140 @@ def run_sweep(base, axes, metrics=None, *, zipped=False, zone="leading", bands=T
     return dataset
 
 
-def _execute(tasks, body, files, options, client, workers, scheduler, cancel):
-    """Yield the number of workers, then each finished task's points as they finish."""
-    if not tasks:
-        yield 1
-        return
-    if client is None and scheduler is None and (workers == 1 or len(tasks) == 1 and workers is None):
-        yield 1
-        for points in tasks:  # point by point: the process's cache shares a group's roll all the same
-            for point in points:
-                if cancel is not None and cancel():
-                    return
-                yield evaluate_points(body, files, [point], options)
-        return
+def _execute(tasks, body, files, options, client, workers, scheduler, cancel, point_cost, engine):
+    """Yield the :class:`~core.sweep.engine.EngineChoice`, then each finished task's points as they finish."""
     if client is not None:
-        yield from _on_client(client, tasks, body, files, options, cancel)
+        yield EngineChoice("client", _workers_of(client), "a Dask client was given")
+        yield from _on_client(client, tasks, body, files, options, cancel, _base_seeds(body, files, tasks))
         return
-    from distributed import Client
-
     if scheduler is not None:
+        from distributed import Client
+
         try:
             connected = Client(scheduler, timeout=CONNECT_TIMEOUT_S)
         except (OSError, TimeoutError, ValueError) as exc:
             raise TreadexError(f"scheduler: cannot reach {scheduler} ({str(exc).splitlines()[0]})") from None
         with connected:
-            yield from _on_client(connected, tasks, body, files, options, cancel)
+            yield EngineChoice("scheduler", _workers_of(connected), f"scheduler {scheduler}")
+            yield from _on_client(connected, tasks, body, files, options, cancel, _base_seeds(body, files, tasks))
         return
-    n_workers = int(workers) if workers else (os.cpu_count() or 1)
-    if n_workers < 1:
-        raise TreadexError(f"workers: must be at least 1, got {workers}")
-    n_workers = min(n_workers, len(tasks))
-    with local_cluster(n_workers) as cluster, Client(cluster) as local:
-        yield from _on_client(local, tasks, body, files, options, cancel)
+    workers = checked_workers(workers)
+    if not tasks:
+        yield EngineChoice("process", 1, "no point to run")
+        return
+    if workers == 1:
+        yield choose_engine(len(tasks), None, 1)
+        yield from _in_process(tasks, body, files, options, cancel)
+        return
+    # the first point runs here: its time is the estimate of a point's cost, and what it analysed the workers'
+    (first, *group), later = tasks[0], tasks[1:]
+    started = time.perf_counter()
+    done = evaluate_points(body, files, [first], options)
+    point_s = time.perf_counter() - started if point_cost is None else float(point_cost)
+    left = ([group] if group else []) + later
+    choice = choose_engine(len(left), point_s, workers, engine=engine)
+    if choice.engine == "processes" and not _can_fork():
+        choice = EngineChoice("threads", choice.workers, choice.reason + "; threads, as this process cannot fork "
+                              "safely (it runs other threads, or the platform does not fork)")
+    yield choice
+    yield done
+    if not left or cancel is not None and cancel():
+        return
+    if choice.engine == "process":
+        yield from _in_process(left, body, files, options, cancel)
+    elif choice.engine == "threads":
+        yield from _on_threads(left, body, files, options, cancel, choice.workers)
+    elif choice.engine == "processes":
+        yield from _on_processes(left, body, files, options, cancel, choice.workers)
+    else:
+        from distributed import Client
+
+        seeds = stage_seeds(design_from_light(body, files).replace(first[1]))
+        with local_cluster(choice.workers) as cluster, Client(cluster) as local:
+            yield from _on_client(local, left, body, files, options, cancel, seeds, per_worker=True)
 
 
+def _in_process(tasks, body, files, options, cancel):
+    for points in tasks:  # point by point: the process's cache shares a group's roll all the same
+        for point in points:
+            if cancel is not None and cancel():
+                return
+            yield evaluate_points(body, files, [point], options)
 
-def _on_client(client, tasks, body, files, options, cancel):
+
+def _flat(share):
+    """A worker's share of tasks as one list of points (a roll group's points stay together)."""
+    return [point for task in share for point in task]
+
+
+def _on_threads(tasks, body, files, options, cancel, n):
+    """Threads of this process, a task each (the result cache is shared, so nothing travels)."""
+    from concurrent.futures import ThreadPoolExecutor, as_completed
+
+    with ThreadPoolExecutor(n, thread_name_prefix="treadex-sweep") as pool:
+        futures = [pool.submit(evaluate_points, body, files, points, options) for points in tasks]
+        try:
+            for future in as_completed(futures):
+                yield future.result()
+                if cancel is not None and cancel():
+                    break
+        finally:
+            for future in futures:
+                future.cancel()
+
+
+def _can_fork():
+    import multiprocessing
+    import threading
+
+    return "fork" in multiprocessing.get_all_start_methods() and threading.active_count() == 1
+
+
+def _on_processes(tasks, body, files, options, cancel, n):
+    """Processes forked from this one, one share of the tasks each: they start with this process's cache."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    pool = ProcessPoolExecutor(n, mp_context=multiprocessing.get_context("fork"))
+    try:
+        futures = [pool.submit(evaluate_points, body, files, _flat(share), options) for share in shares(tasks, n)]
+        for future in as_completed(futures):
+            yield future.result()
+            if cancel is not None and cancel():
+                break
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _workers_of(client):
+    return max(1, len(client.scheduler_info(n_workers=-1)["workers"]))
+
+
+def _base_seeds(body, files, tasks):
+    """The first point's tread and footprint analysed here, for the workers (:func:`stage_seeds`)."""
+    from ..simulation import STAGES
+    from ..stages import Evaluation
+
+    if not tasks:
+        return {}
+    try:
+        design = design_from_light(body, files).replace(tasks[0][0][1])
+        stages = Evaluation(STAGES, design, RESULTS)
+        for name in SEEDED_STAGES:
+            stages.value(name)
+    except TreadexError:
+        return {}  # that point fails on its worker and says why
+    return stage_seeds(design)
+
+
+def _on_client(client, tasks, body, files, options, cancel, seeds, per_worker=False):
+    """Tasks on a Dask client: the files and the seeds scattered once; a task each, or a share per worker."""
     from distributed import as_completed
 
-    yield max(1, len(client.scheduler_info(n_workers=-1)["workers"]))
-    [shared] = client.scatter([files], broadcast=True, hash=False)
-    futures = [client.submit(evaluate_points, body, shared, points, options, pure=False) for points in tasks]
+    [shared, seeded] = client.scatter([files, seeds], broadcast=True, hash=False)
+    if per_worker:
+        tasks = [_flat(share) for share in shares(tasks, _workers_of(client))]
+    futures = [client.submit(evaluate_points, body, shared, points, options, seeded, pure=False) for points in tasks]
     pending = dict(zip(futures, tasks))
     try:
         for future in as_completed(futures):

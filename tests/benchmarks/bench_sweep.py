@@ -15,11 +15,22 @@ Printed (the design: the library's summer-4rib on a random road at 1 mm, 4000 N,
   ``simulate`` of the base (cache emptied before each): one roll, re-timed eight times.
 
     .venv/bin/python tests/benchmarks/bench_sweep.py [--points 16] [--element-mm 1] [--json]
+
+``--user-clock`` measures instead what a user waits for: ``treadex sweep`` run as a command, from its
+start to its exit (the interpreter, the imports and the engine's start included), for the issue's
+two workloads (16 road seeds at 0.5 mm and 8 at 1 mm, 4000 N, 80 km/h, 3 revolutions): with
+``--workers 1``, with ``--workers 2`` on each local engine (:data:`core.sweep.engine.LOCAL_ENGINES`),
+and with ``--workers auto``; the speed-up of each over ``--workers 1``, the engine that ran and why,
+its CPU time (the command's and its children's; a load-robust view of each engine's overhead),
+and a check that every run gave the same figures:
+
+    .venv/bin/python tests/benchmarks/bench_sweep.py --user-clock [--repeat 1] [--json]
 """
 
 import argparse
 import json
 import os
+import resource
 import sys
 import time
 import warnings
@@ -71,12 +82,78 @@ def on_cluster(base, points, workers, repeats=4):
     return start_s, walls, datasets
 
 
+#: The issue's workloads: (name, command line arguments).
+WORKLOADS = (
+    ("16 seeds at 0.5 mm", ["--element-mm", "0.5", "--vary", "road.seed=1:16:16"]),
+    ("8 seeds at 1 mm", ["--element-mm", "1", "--vary", "road.seed=1:8:8"]),
+)
+#: Run as a command: the engine named first, then treadex's arguments.
+COMMAND = ("import sys; import core.sweep.engine as engine; engine.LOCAL_ENGINE = sys.argv[1]; "
+           "from core.cli import main; sys.exit(main(sys.argv[2:]))")
+
+
+def user_clock(repeat):
+    """Each workload as a command with each engine, timed from its start to its exit (best of ``repeat``)."""
+    import subprocess
+
+    from core.sweep.engine import LOCAL_ENGINE, LOCAL_ENGINES
+
+    common = ["sweep", "summer-4rib", "--load-n", "4000", "--speed-kmh", "80", "--revolutions", "3",
+              "--no-progress", "--json"]
+    runs = [("workers 1", LOCAL_ENGINE, "1")] + [(f"workers 2, {e}", e, "2") for e in LOCAL_ENGINES] \
+        + [("workers auto", LOCAL_ENGINE, "auto")]
+    environment = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    out = {}
+    for name, arguments in WORKLOADS:
+        rows, figures = {}, set()
+        for label, engine, workers in runs:
+            best = None
+            for _ in range(repeat):
+                load = os.getloadavg()[0]
+                before = resource.getrusage(resource.RUSAGE_CHILDREN)
+                started = time.perf_counter()
+                command = [sys.executable, "-c", COMMAND, engine, *common, *arguments, "--workers", workers]
+                done = subprocess.run(command, capture_output=True, text=True, env=environment, check=True)
+                wall = time.perf_counter() - started
+                after = resource.getrusage(resource.RUSAGE_CHILDREN)
+                cpu = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
+                report = json.loads(done.stdout)
+                figures.add(json.dumps(report["metrics"], sort_keys=True))
+                if best is None or wall < best["user_s"]:
+                    best = {"user_s": round(wall, 2), "sweep_s": round(report["wall_s"], 2), "cpu_s": round(cpu, 2),
+                            "load_1min": load,
+                            "engine": report["engine"], "workers": report["workers"],
+                            "reason": report["engine_reason"], "failed": report["failed"]}
+            rows[label] = best
+        one = rows["workers 1"]["user_s"]
+        for row in rows.values():
+            row["speed_up"] = round(one / row["user_s"], 2)
+        out[name] = {"runs": rows, "same_figures": len(figures) == 1}
+    return out
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=16)
     parser.add_argument("--element-mm", type=float, default=1.0)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--user-clock", action="store_true", help="time treadex sweep as a user waits for it")
+    parser.add_argument("--repeat", type=int, default=1, help="runs of each (--user-clock; the best is kept)")
     args = parser.parse_args()
+    if args.user_clock:
+        out = {"date": time.strftime("%Y-%m-%d %H:%M"), "machine": f"{os.cpu_count()} cores",
+               "workloads": user_clock(args.repeat)}
+        if args.json:
+            print(json.dumps(out, indent=1))
+            return
+        print(f"{out['date']}, {out['machine']}: treadex sweep from its start to its exit")
+        for name, workload in out["workloads"].items():
+            print(f"{name} (same figures on every run: {workload['same_figures']})")
+            for label, row in workload["runs"].items():
+                print(f"  {label:22s} {row['user_s']:7.2f} s  x{row['speed_up']:<5} CPU {row['cpu_s']:6.2f} s  "
+                      f"load {row['load_1min']:.1f}  "
+                      f"ran {row['engine']} on {row['workers']}: {row['reason']}")
+        return
     warnings.simplefilter("ignore")
     base = Design().replace({"tread.element_size": args.element_mm * 1e-3})
     out = {"date": time.strftime("%Y-%m-%d %H:%M"), "machine": f"{os.cpu_count()} cores",
