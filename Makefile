@@ -6,12 +6,13 @@ STAMP  := $(VENV)/.installed
 .PHONY: test serve venv chromium
 
 # The linter first (ruff, configured in pyproject.toml); then the suite without a browser on both cores (a file's
-# tests stay on one worker: its fixtures are shared), then the browser tests alone: they measure a served app, and
-# a second worker's load would be theirs too.
+# tests stay on one worker: its fixtures are shared), then the browser tests that only look, on both cores too (each
+# worker serves its own app), and last those marked `timing` alone: a second worker's load would be theirs too.
 test: venv chromium
 	$(PYTHON) -m ruff check .
 	$(PYTHON) -m pytest -n 2 --dist loadfile --ignore=tests/dashboard/browser
-	$(PYTHON) -m pytest tests/dashboard/browser
+	$(PYTHON) -m pytest -n 2 --dist loadfile -m "not timing" tests/dashboard/browser
+	$(PYTHON) -m pytest -m timing tests/dashboard/browser
 
 # The designer's app on http://127.0.0.1:5006 (opens a browser where there is one).
 serve: venv

@@ -4,10 +4,14 @@ import pytest
 
 from .conftest import AppPage
 
-pytestmark = pytest.mark.filterwarnings(
-    # pytest-playwright's own event loop plumbing, not ours
-    "ignore::DeprecationWarning:pytest_playwright.*",
-)
+pytestmark = [
+    pytest.mark.filterwarnings(
+        # pytest-playwright's own event loop plumbing, not ours
+        "ignore::DeprecationWarning:pytest_playwright.*",
+    ),
+    # the layout is read 700 ms after the last plot has drawn: run alone (`make test`'s serial run)
+    pytest.mark.timing,
+]
 
 #: Window sizes a designer opens the app in: a 1366 × 768 laptop and a 1920 × 1080 desktop.
 SIZES = [(1366, 768), (1920, 1080)]
@@ -30,6 +34,14 @@ FIT_JS = """() => {
   };
   if (main.scrollWidth > main.clientWidth + 1) {
     problems.push(`the main area scrolls sideways (${main.scrollWidth} px in ${main.clientWidth} px)`);
+  }
+  // the main area itself may grow past the window to hold a row too wide for it: the page then scrolls
+  const page = document.documentElement;
+  if (box.right > page.clientWidth + 1) {
+    problems.push(`the main area ends at ${Math.round(box.right)} px, past the window's ${page.clientWidth} px`);
+  }
+  if (page.scrollWidth > page.clientWidth + 1) {
+    problems.push(`the page scrolls sideways (${page.scrollWidth} px in ${page.clientWidth} px)`);
   }
   const visit = (el) => {
     const r = el.getBoundingClientRect();

@@ -10,10 +10,14 @@ import pytest
 from ..fe_processes import fe_children
 from .conftest import AppPage
 
-pytestmark = pytest.mark.filterwarnings(
-    # pytest-playwright's own event loop plumbing, not ours
-    "ignore::DeprecationWarning:pytest_playwright.*",
-)
+pytestmark = [
+    pytest.mark.filterwarnings(
+        # pytest-playwright's own event loop plumbing, not ours
+        "ignore::DeprecationWarning:pytest_playwright.*",
+    ),
+    # session lifetimes and a 4 s wait past them: run alone (`make test`'s serial run)
+    pytest.mark.timing,
+]
 
 BUILT = re.compile(r"session \d+ built: cache hits (\d+), misses (\d+)")
 

@@ -117,6 +117,7 @@ def _refused_in_the_browser(app, name, send):
     app.wait_revision_above(revision)
 
 
+@pytest.mark.timing  # refused within 10 s: a deadline
 def test_an_upload_above_the_limit_is_refused_before_it_travels_and_the_page_stays(app, tmp_path):
     big = tmp_path / "big.png"
     # 64 MB: twice the server's WebSocket message limit, so the page's connection would drop had it been sent
@@ -126,6 +127,7 @@ def test_an_upload_above_the_limit_is_refused_before_it_travels_and_the_page_sta
     expect(app.page.locator(".w-upload-tread .sized-upload-name")).to_have_text("or drop it here")
 
 
+@pytest.mark.timing  # refused within 10 s: a deadline
 def test_a_dropped_file_above_the_limit_is_refused_before_it_travels(app):
     def drop():
         files = app.page.evaluate_handle("""() => {
