@@ -30,9 +30,10 @@ from ..errors import TreadexError
 
 #: The local engines.
 LOCAL_ENGINES = ("threads", "processes", "cluster")
-#: What starting each local engine costs, with its two workers up and able to run a point [s]
-#: (2-core machine, measured by tests/benchmarks/bench_sweep.py --user-clock under little load).
-START_S = {"threads": 0.0, "processes": 0.3, "cluster": 4.0}
+#: What starting each local engine costs on two cores [s]: the CPU time it added to the 8- and 16-point sweeps of
+#: tests/benchmarks/bench_sweep.py --user-clock over one process (threads none, forked processes 0.8-1.5 CPU-s over
+#: two workers; the LocalCluster 12-21 CPU-s under load, and 4-5 s of wall time on an idle machine, issue 30).
+START_S = {"threads": 0.0, "processes": 0.8, "cluster": 4.0}
 #: The local engine ``workers`` uses: the fastest in the measurements (docs/performance.md).
 LOCAL_ENGINE = "processes"
 #: Its start [s].

@@ -75,7 +75,8 @@ class TestTheSweepSaysWhere:
     def test_workers_one_says_so(self, here):
         assert (here.attrs["engine"], here.attrs["engine_reason"]) == ("process", "workers 1: in this process")
 
-    @pytest.mark.parametrize("engine", LOCAL_ENGINES)
+    # the LocalCluster (seconds to start) is test_run.py's test_a_local_dask_cluster_gives_what_one_process_gives
+    @pytest.mark.parametrize("engine", [e for e in LOCAL_ENGINES if e != "cluster"])
     def test_every_engine_gives_the_same_numbers(self, base, here, engine):
         ds = run_sweep(base, ["road.seed=1:4:4"], point_cost=1e3, engine=engine, bands=True)
         ran = ds.attrs["engine"]

@@ -173,8 +173,8 @@ def test_bad_sweep_options_are_refused(base, tmp_path):
 def test_a_local_dask_cluster_gives_what_one_process_gives(base):
     axes = ["road.seed=1,2,3"]
     here = run_sweep(base, axes, workers=1, bands=True)
-    there = run_sweep(base, axes, workers=2, bands=True)
-    assert there.attrs["workers"] == 2
+    there = run_sweep(base, axes, workers=2, engine="cluster", bands=True)
+    assert (there.attrs["workers"], there.attrs["engine"]) == (2, "cluster")
     xr.testing.assert_identical(there.drop_attrs(), here.drop_attrs())
 
 
