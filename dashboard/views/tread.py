@@ -53,11 +53,12 @@ class TreadView(TabView):
         self.undo_button.on_click(lambda event: self.undo_stroke())
         self.clear_button.on_click(lambda event: self.clear_strokes())
         self.param.watch(lambda event: self._new_ink(), ["brush", "brush_width"])
-        tools = pn.Row(
+        # a wrapping row: the brush's tools take two lines in a narrow window rather than run off its edge
+        tools = pn.FlexBox(
             pn.widgets.RadioButtonGroup.from_param(self.param.backdrop, css_classes=["w-tread-backdrop"]),
             pn.widgets.RadioButtonGroup.from_param(self.param.brush, css_classes=["w-tread-brush"]),
             pn.widgets.FloatInput.from_param(self.param.brush_width, width=110, css_classes=["w-tread-brush-width"]),
-            self.apply_button, self.undo_button, self.clear_button, sizing_mode="stretch_width")
+            self.apply_button, self.undo_button, self.clear_button, sizing_mode="stretch_width", align_items="end")
         self._layout = pn.Column(
             tools,
             self._panes[0],
