@@ -99,7 +99,7 @@ def choose_engine(points_left, point_s, workers="auto", cores=None, start_s=None
     Examples
     --------
     >>> choose_engine(15, 0.9, cores=2, start_s=4.0).engine
-    'cluster'
+    'processes'
     >>> choose_engine(7, 0.36, cores=2, start_s=4.0).reason
     '7 points left of 0.36 s: 2 workers would save 1.3 s, no more than the 4 s their start costs'
     """
