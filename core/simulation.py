@@ -36,7 +36,6 @@ every call (cached or not) and lists them in :attr:`Simulation.notes`, so the sa
 design always says the same things.
 """
 
-import math
 import warnings
 from dataclasses import dataclass, field
 
@@ -440,11 +439,12 @@ def _mechanics(inputs):
         if mechanics.model == "finite-strain":
             from .mechanics import finite_strain
 
-            road = {"compression": mechanics.compression,
-                    "friction": math.inf if mechanics.friction is None else mechanics.friction}
+            road = mechanics.finite_strain_options()
             single = finite_strain.single_block(section, mechanics.element_size, field=True, **road).result
             rib = finite_strain.rib_analysis(section, mechanics.element_size, field=True, **road).result
             static_model = f"finite strain, μ = {road['friction']:g}, {100 * mechanics.compression:g} % compression"
+            if mechanics.material == "mooney-rivlin":
+                static_model += f", Mooney-Rivlin share {mechanics.mooney_rivlin_share:g}"
         else:
             single = single_block(section, element_size=mechanics.element_size, field=True)
             rib = rib_analysis(section, element_size=mechanics.element_size, field=True)

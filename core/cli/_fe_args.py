@@ -1,6 +1,7 @@
 """The parser and the opening of ``run()`` shared by the FE commands: tread-static, tread-frf and rib-factor."""
 
 import argparse
+import math
 from dataclasses import dataclass
 
 from ._common import add_json_option, add_units_option, units_of
@@ -8,43 +9,85 @@ from ._tread_args import add_section_options, element_size_of, section_from_args
 
 
 def friction_value(text):
-    """``--friction``: a Coulomb coefficient >= 0, or ``inf`` (no slip)."""
+    """``--friction``: a Coulomb coefficient >= 0, or ``inf`` or ``none`` (no slip)."""
     from ..errors import TreadexError
     from ..mechanics.contact_friction import friction_coefficient
 
+    if text.strip().lower() == "none":
+        return math.inf
     try:
         return friction_coefficient(text)
     except TreadexError as error:
         raise argparse.ArgumentTypeError(str(error)) from None
 
 
-def add_model_options(parser):
-    """``--model``, ``--friction``, ``--compression``, ``--material`` and ``--mooney-rivlin-share``."""
-    from ..mechanics.hyperelastic import MODELS
+#: The finite-strain options: (flag, design field of ``mechanics``, metavar, size of the option's unit in SI).
+_FINITE_STRAIN = (("--friction", "friction", "MU", 1.0), ("--compression", "compression", "PCT", 0.01),
+                  ("--material", "material", None, 1.0), ("--mooney-rivlin-share", "mooney_rivlin_share", "BETA", 1.0))
 
-    group = parser.add_argument_group("finite strain (--model finite-strain)")
-    parser.add_argument("--model", choices=("linear", "finite-strain"), default="linear",
+
+def _spec(name):
+    from ..design import field_at
+
+    return field_at(f"mechanics.{name}").spec
+
+
+def add_model_options(parser):
+    """``--model`` and the finite-strain options, each typed, checked and documented by its design field."""
+    from ..design.sections import MechanicsDesign
+
+    default = MechanicsDesign()
+    parser.add_argument("--model", choices=_spec("model")["choices"], default=default.model,
                         help="linear small-strain FE with imposed contact (default), or finite strain with a "
                         "rigid road and Coulomb friction")
-    group.add_argument("--friction", type=friction_value, default=float("inf"), metavar="MU",
-                       help="Coulomb coefficient μ of the road contact, 0 frictionless, inf no slip (default inf)")
-    group.add_argument("--compression", type=float, default=10.0, metavar="PCT",
-                       help="road displacement in %% of the tread height (default 10)")
-    group.add_argument("--material", choices=MODELS, default=MODELS[0], help="rubber energy (default neo-hookean)")
-    group.add_argument("--mooney-rivlin-share", type=float, default=0.0, metavar="BETA",
-                       help="C01/(C10 + C01) of the Mooney-Rivlin energy, in [0, 1) (default 0)")
+    group = parser.add_argument_group("finite strain (--model finite-strain only; defaults: the design's)")
+    shown = {"friction": "inf", "compression": f"{100 * default.compression:g}"}
+    for flag, name, metavar, _scale in _FINITE_STRAIN:
+        spec = _spec(name)
+        doc = spec["doc"].rstrip(".").replace("%", "%%")
+        value = shown.get(name, getattr(default, name))
+        kwargs = {"choices": spec["choices"]} if spec["choices"] else {"metavar": metavar, "type": _NUMBER[name]}
+        unit = " [%%]" if name == "compression" else ""
+        group.add_argument(flag, default=None, dest=name, help=f"{doc}{unit} (default {value})", **kwargs)
 
 
-def finite_strain_options(args):
-    """Keyword arguments of :mod:`core.mechanics.finite_strain` from the parsed options (compression as a ratio)."""
+def _float(text):
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+
+
+_float.__name__ = "float"
+_NUMBER = {"friction": friction_value, "compression": _float, "mooney_rivlin_share": _float}
+
+
+def mechanics_of(args):
+    """The :class:`~core.design.sections.MechanicsDesign` of the parsed ``--model`` and finite-strain options.
+
+    A finite-strain option given with ``--model linear`` is refused (it would change nothing).
+    """
+    from .._settings import si_value
+    from ..design.sections import MechanicsDesign
     from ..errors import TreadexError
+    from ._design_args import check_in_option_unit
 
-    if args.slip:
+    given = {name: (flag, getattr(args, name), scale) for flag, name, _m, scale in _FINITE_STRAIN
+             if getattr(args, name) is not None}
+    if args.model == "linear" and given:
+        flag, value, _scale = next(iter(given.values()))
+        raise TreadexError(f"{flag}: applies to --model finite-strain only, got {value!r} with --model linear")
+    if args.model == "finite-strain" and args.slip:
         raise TreadexError("--slip: the finite-strain road has Coulomb friction; use --friction 0 for no friction")
-    if not 0 < args.compression < 50:
-        raise TreadexError(f"--compression: must lie in (0, 50) % of the tread height, got {args.compression!r}")
-    return {"compression": args.compression / 100.0, "friction": args.friction, "model": args.material,
-            "mooney_rivlin_share": args.mooney_rivlin_share}
+    values = {}
+    for name, (flag, value, scale) in given.items():
+        if name == "friction" and math.isinf(value):
+            values[name] = None  # the design's "no slip"
+            continue
+        unit = "%" if name == "compression" else ""
+        typed = check_in_option_unit(flag, value, _spec(name), scale, unit)
+        values[name] = typed if isinstance(typed, str) else si_value(typed, scale, _spec(name))
+    return MechanicsDesign(model=args.model, **values)
 
 
 def model_report(args, result):

@@ -3,7 +3,7 @@
 import sys
 
 from ._common import emit_json
-from ._fe_args import add_fe_command, finite_strain_options, model_report, open_fe_case
+from ._fe_args import add_fe_command, mechanics_of, model_report, open_fe_case
 
 EPILOG = """example (the paper's Fig. 9 case, 0.2 in spacing, 25 % rib):
   treadex rib-factor --ratio 0.25 --spacing-in 0.2 --units us
@@ -26,13 +26,14 @@ def register(subparsers):
 def run(args):
     from ..mechanics.fe_static import STATIC_ELEMENT_SIZE, rib_analysis
 
+    mechanics = mechanics_of(args)
     case = open_fe_case(args, STATIC_ELEMENT_SIZE)
     units, section, size, small = case.units, case.section, case.element_size, case.small
     finite = None
-    if args.model == "finite-strain":
+    if mechanics.model == "finite-strain":
         from ..mechanics import finite_strain
 
-        finite = finite_strain.rib_analysis(section, size, **finite_strain_options(args))
+        finite = finite_strain.rib_analysis(section, size, **mechanics.finite_strain_options())
         result = finite.result
     else:
         result = rib_analysis(section, size, grip=not args.slip)

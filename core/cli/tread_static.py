@@ -3,7 +3,7 @@
 import sys
 
 from ._common import emit_json
-from ._fe_args import add_fe_command, finite_strain_options, model_report, open_fe_case
+from ._fe_args import add_fe_command, mechanics_of, model_report, open_fe_case
 
 EPILOG = """examples:
   treadex tread-static --block-width-in 0.6
@@ -26,13 +26,14 @@ def register(subparsers):
 def run(args):
     from ..mechanics.fe_static import STATIC_ELEMENT_SIZE, single_block
 
+    mechanics = mechanics_of(args)
     case = open_fe_case(args, STATIC_ELEMENT_SIZE)
     units, section, size, small = case.units, case.section, case.element_size, case.small
     finite = None
-    if args.model == "finite-strain":
+    if mechanics.model == "finite-strain":
         from ..mechanics import finite_strain
 
-        finite = finite_strain.single_block(section, size, **finite_strain_options(args))
+        finite = finite_strain.single_block(section, size, **mechanics.finite_strain_options())
         result = finite.result
     else:
         result = single_block(section, size, grip=not args.slip)

@@ -19,6 +19,7 @@ from .. import paper
 from .._settings import FrozenMapping, Section, encode, setting
 from ..embedded import EmbeddedFile
 from ..errors import TreadexError
+from ..mechanics.hyperelastic import MODELS as RUBBER_MODELS
 from ..mechanics.section import TreadSection
 from ..response.belt import MODELS as BELT_MODELS
 from ..response.belt import Belt
@@ -525,6 +526,16 @@ class MechanicsDesign(Section):
     compression: float = setting(0.10, low=0.0, high=0.5, low_open=True, high_open=True, soft=(0.01, 0.3), step=0.01,
                                  label="Compression", app="basic",
                                  doc="Road displacement of the finite-strain model over the tread height.")
+    material: str = setting(RUBBER_MODELS[0], kind=str, choices=RUBBER_MODELS, label="Rubber energy", app="advanced",
+                            doc="Strain energy of the finite-strain model's rubber.")
+    mooney_rivlin_share: float = setting(0.0, low=0.0, high=1.0, high_open=True, soft=(0.0, 0.5), step=0.05,
+                                         label="Mooney-Rivlin share", app="advanced",
+                                         doc="C01/(C10 + C01) of the Mooney-Rivlin energy (neo-Hookean: unused).")
+
+    def finite_strain_options(self):
+        """The keyword arguments of :mod:`core.mechanics.finite_strain` that this design sets (μ = ∞: no slip)."""
+        return {"compression": self.compression, "friction": math.inf if self.friction is None else self.friction,
+                "model": self.material, "mooney_rivlin_share": self.mooney_rivlin_share}
 
 
 @dataclass(frozen=True)

@@ -119,3 +119,44 @@ def test_finite_strain_bad_input_exits_2(args, text):
     done = _run("tread-static", "--model", "finite-strain", *args)
     assert done.returncode == 2
     assert text in done.stderr and "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize("command", ["tread-static", "rib-factor"])
+@pytest.mark.parametrize("option", [["--friction", "0.6"], ["--compression", "5"], ["--material", "mooney-rivlin"],
+                                    ["--mooney-rivlin-share", "0.2"]])
+def test_finite_strain_options_are_refused_with_the_linear_model(command, option):
+    ratio = ["--ratio", "0.5"] if command == "rib-factor" else []
+    done = _run(command, *ratio, "--model", "linear", *option)
+    assert done.returncode == 2
+    assert f"{option[0]}: applies to --model finite-strain only" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
+
+
+def test_the_cli_and_the_designs_mechanics_stage_give_the_same_finite_strain_block():
+    from core.design.sections import MechanicsDesign
+    from core.simulation import solve_mechanics
+
+    report = _json("tread-static", "--model", "finite-strain", "--friction", "0.3", "--compression", "5",
+                   "--material", "mooney-rivlin", "--mooney-rivlin-share", "0.3", "--element-size-mm", "1.016")
+    mechanics = MechanicsDesign(element_size=1.016e-3, steps=32, model="finite-strain", friction=0.3, compression=0.05,
+                                material="mooney-rivlin", mooney_rivlin_share=0.3)
+    solution = solve_mechanics(mechanics)
+    assert report["material"] == "mooney-rivlin"
+    assert report["edge_to_centre_ratio"] == pytest.approx(solution.single.edge_to_centre_ratio, rel=1e-9)
+    assert solution.static_model == "finite strain, μ = 0.3, 5 % compression, Mooney-Rivlin share 0.3"
+    neo_hookean = solve_mechanics(MechanicsDesign(element_size=1.016e-3, steps=32, model="finite-strain",
+                                                  friction=0.3, compression=0.05))
+    assert neo_hookean.single.edge_to_centre_ratio != pytest.approx(report["edge_to_centre_ratio"], rel=1e-4)
+
+
+def test_the_finite_strain_option_defaults_are_the_designs():
+    from core.cli import build_parser
+    from core.cli._fe_args import mechanics_of
+    from core.design.sections import MechanicsDesign
+
+    args = build_parser().parse_args(["tread-static", "--model", "finite-strain"])
+    assert mechanics_of(args) == MechanicsDesign(model="finite-strain")
+    args = build_parser().parse_args(["tread-static", "--model", "finite-strain", "--friction", "inf",
+                                      "--compression", "20", "--mooney-rivlin-share", "0.25"])
+    assert mechanics_of(args) == MechanicsDesign(model="finite-strain", friction=None, compression=0.2,
+                                                 mooney_rivlin_share=0.25)
