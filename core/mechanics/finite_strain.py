@@ -19,8 +19,9 @@ quadrilaterals, the meshes of :mod:`core.mechanics.section`) and the pressure fi
 over the reference domain Ω with its contact boundary Γ_c (block tops), with the carcass line
 bonded (u = 0) and u_x = 0 on symmetry lines. The road y_road = y_c − δ descends in load steps to
 δ = compression × H (default 10 % of the tread height H); each step is solved by Newton-Raphson
-with the consistent tangent (quadratic convergence in stick and in slip), committing the friction
-history after convergence. The carcass-line stress is the vertical reaction turned into a traction
+with the consistent tangent (quadratic convergence in stick and in slip) and a backtracking line search
+on the residual norm (a full step across a change of the contact set can invert elements at the bulging
+edge), committing the friction history after convergence. The carcass-line stress is the vertical reaction turned into a traction
 with the boundary mass matrix, as in the linear model (:mod:`core.mechanics.plane_strain`); the
 bonded line does not stretch, so that nominal traction is the Cauchy traction there.
 
@@ -67,6 +68,8 @@ PENALTY_FACTOR = 1e3
 NEWTON_TOLERANCE = 1e-7
 #: Newton iterations before a load step is halved.
 NEWTON_ITERATIONS = 25
+#: Step lengths tried by the backtracking line search of each Newton update, longest first [-].
+LINE_SEARCH = (1.0, 0.5, 0.25, 0.125, 0.0625)
 #: Iterations after which a cycling stick/slip status is frozen, and the share of the largest friction traction
 #: by which a frozen stick point may then exceed Coulomb's cone μ t_N [-].
 FREEZE_AFTER = 10
@@ -125,6 +128,12 @@ def _dirichlet(basis, constraints):
         dofs = basis.get_dofs(boundary)
         parts.append(dofs.all() if component == "all" else dofs.all("u^1" if component == "x" else "u^2"))
     return np.unique(np.concatenate(parts)) if parts else np.zeros(0, dtype=int)
+
+
+def _merit(R, f_vol, free, nu_, scale, cell_volume):
+    """Newton's merit: the 2-norm of the free force residual over ``scale`` and of the volume errors [-]."""
+    forces = R[free[free < nu_]] / scale
+    return math.sqrt(float(forces @ forces) + float(np.sum((f_vol / cell_volume) ** 2)))
 
 
 def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=None, indentation=0.0,
@@ -257,8 +266,9 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
         trial_u, trial_p = u + ahead * (u - previous_u), p + ahead * (p - previous_p)
         trial_u[fixed[fixed < nu_]] = level * target[fixed[fixed < nu_]]
         converged, frozen, violation, last_slipping = False, None, 0.0, None
+        evaluated = residual_and_state(trial_u, trial_p, road_y)
         for iteration in range(1, NEWTON_ITERATIONS + 1):
-            (P, A, G, J), f_int, f_vol, contact_state, f_c = residual_and_state(trial_u, trial_p, road_y, frozen)
+            (P, A, G, J), f_int, f_vol, contact_state, f_c = evaluated
             if frozen is None and fb is not None and iteration == FREEZE_AFTER:
                 # cycling at the slip front: points that slid in either of the last two iterations keep sliding
                 # (a sliding point's traction lies on Coulomb's cone); the others' is checked against it below
@@ -284,8 +294,17 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
                 break
             update = np.zeros(nu_ + np_)
             update[free] = delta
-            trial_u += update[:nu_]
-            trial_p += update[nu_:]
+            # backtracking on the residual norm: a full Newton step across a change of the contact set can
+            # invert elements or overshoot the slip front; the first step that lowers the norm (or the last) is taken
+            merit = _merit(R, f_vol, free, nu_, scale, cell_volume)
+            for length in LINE_SEARCH:
+                candidate_u, candidate_p = trial_u + length * update[:nu_], trial_p + length * update[nu_:]
+                candidate = residual_and_state(candidate_u, candidate_p, road_y, frozen)
+                J_new, f_new, v_new, c_new = candidate[0][3], candidate[1], candidate[2], candidate[4]
+                if np.all(J_new > 0) and _merit(np.concatenate([f_new + c_new, v_new]), v_new, free, nu_, scale,
+                                                cell_volume) < (1 - 1e-4 * length) * merit:
+                    break
+            trial_u, trial_p, evaluated = candidate_u, candidate_p, candidate
         if not converged:
             step /= 2
             if step < 1e-3:

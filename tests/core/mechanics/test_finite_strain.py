@@ -254,3 +254,17 @@ def test_a_frozen_status_is_kept_by_the_return_mapping():
                           frozen=(np.array([True, False]), np.array([-1.0, 1.0])))
     assert frozen.slipping.tolist() == [True, False]
     np.testing.assert_allclose(frozen.tangential, [-500.0, 1e3])  # slides against the kept direction; sticks
+
+
+@pytest.mark.parametrize("mu, depth", [(0.6, 0.08), (0.3, 0.0)])
+def test_newton_converges_through_the_slip_front_at_20_percent(mu, depth):
+    # these two cycled between stick and slip, or inverted elements, with full Newton steps (nan in the tables)
+    result = fs.single_block(TreadSection(undertread_depth=depth * INCH), element_size=COARSE, compression=0.2,
+                             friction=mu)
+    for step in result.steps:
+        assert abs(step.road_force - step.base_reaction) < 1e-6 * step.road_force
+        assert step.iterations < fs.NEWTON_ITERATIONS
+    solution = result.solution
+    cone = mu * solution.contact_normal
+    assert np.all(np.abs(solution.contact_tangential) <= cone * (1 + fs.CONE_TOLERANCE) + 1e-9 * cone.max())
+    assert 0 < result.steps[-1].slip_fraction < 1
