@@ -21,9 +21,10 @@ bonded (u = 0) and u_x = 0 on symmetry lines. The road y_road = y_c − δ desce
 δ = compression × H (default 10 % of the tread height H); each step is solved by Newton-Raphson
 with the consistent tangent (quadratic convergence in stick and in slip) and a backtracking line search
 on the residual norm (a full step across a change of the contact set can invert elements at the bulging
-edge), committing the friction history after convergence. The carcass-line stress is the vertical reaction turned into a traction
-with the boundary mass matrix, as in the linear model (:mod:`core.mechanics.plane_strain`); the
-bonded line does not stretch, so that nominal traction is the Cauchy traction there.
+edge), committing the friction history after convergence. The carcass-line stress is the vertical
+reaction turned into a traction with the boundary mass matrix, as in the linear model
+(:mod:`core.mechanics.plane_strain`); the bonded line does not stretch, so that nominal traction is
+the Cauchy traction there.
 
 At small compression the model is the linear one: the tests hold its edge ratio and carcass
 stresses to :mod:`core.mechanics.fe_static` within 0.5 % for μ = ∞ (grip) and μ = 0 (slip).
@@ -55,6 +56,7 @@ from .fe_static import (
     rib_nodes,
 )
 from .hyperelastic import rubber, stress_and_tangent
+from .mixed_assembly import MixedTangent
 from .section import TreadSection, mesh_block_on_base, mesh_rib_cell
 
 #: Default compression: the road's displacement over the tread height [-].
@@ -68,6 +70,8 @@ PENALTY_FACTOR = 1e3
 NEWTON_TOLERANCE = 1e-7
 #: Newton iterations before a load step is halved.
 NEWTON_ITERATIONS = 25
+#: Largest residual of the fast linear solve, relative to the right-hand side, before the default one is used [-].
+SOLVE_TOLERANCE = 1e-10
 #: Step lengths tried by the backtracking line search of each Newton update, longest first [-].
 LINE_SEARCH = (1.0, 0.5, 0.25, 0.125, 0.0625)
 #: Iterations after which a cycling stick/slip status is frozen, and the share of the largest friction traction
@@ -130,6 +134,20 @@ def _dirichlet(basis, constraints):
     return np.unique(np.concatenate(parts)) if parts else np.zeros(0, dtype=int)
 
 
+def _linear_solve(K, b):
+    """K⁻¹ b: SuperLU in symmetric mode (the tangent's pattern is symmetric, its diagonal non-zero), some 3 times
+    faster than the default column ordering; its residual is checked and the default solve taken if it is poor."""
+    from scipy.sparse.linalg import splu, spsolve
+
+    try:
+        x = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}).solve(b)
+        if np.all(np.isfinite(x)) and np.abs(K @ x - b).max() <= SOLVE_TOLERANCE * np.abs(b).max():
+            return x
+    except RuntimeError:  # a zero pivot
+        pass
+    return spsolve(K, b)
+
+
 def _merit(R, f_vol, free, nu_, scale, cell_volume):
     """Newton's merit: the 2-norm of the free force residual over ``scale`` and of the volume errors [-]."""
     forces = R[free[free < nu_]] / scale
@@ -168,7 +186,6 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
     ContactSolution
     """
     from scipy.sparse import bmat
-    from scipy.sparse.linalg import spsolve
     from skfem import Basis, BilinearForm, FacetBasis, LinearForm, asm
 
     friction = friction_coefficient(friction)
@@ -189,14 +206,6 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
     @LinearForm
     def volumetric(q, w):
         return np.asarray(w.g) * q
-
-    @BilinearForm
-    def tangent_uu(du, v, w):
-        return np.einsum("ijkl...,kl...,ij...", np.asarray(w.A), du.grad, v.grad)
-
-    @BilinearForm
-    def tangent_pu(dp, v, w):
-        return np.einsum("ij...,ij...", np.asarray(w.G), v.grad) * dp
 
     @BilinearForm
     def tangent_pp(dp, q, w):
@@ -247,13 +256,15 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
             f_c = asm(contact_force, fb, tn=contact_state.normal, tt=contact_state.tangential)
         return (P, A, G, J), f_int, f_vol, contact_state, f_c
 
+    assembly = MixedTangent(ub, pb)
+    Kpp = asm(tangent_pp, pb)
+
     def tangent(A, G, contact_state):
-        Kuu = asm(tangent_uu, ub, A=A)
+        Kuu = assembly.displacement_block(np.asarray(A))
         if contact_state is not None:
             Kuu = Kuu + asm(contact_tangent, fb, kny=contact_state.d_normal_dy, ktx=contact_state.d_tangential_dx,
                             kty=contact_state.d_tangential_dy)
-        Kup = asm(tangent_pu, pb, ub, G=G)
-        Kpp = asm(tangent_pp, pb)
+        Kup = assembly.coupling_block(np.asarray(G))
         return bmat([[Kuu, Kup], [Kup.T, Kpp]], format="csc")
 
     done, step = 0.0, 1.0 / int(steps)
@@ -289,7 +300,7 @@ def solve_contact(mesh, material, *, constraints, contact="contact", road_y0=Non
                     converged = violation <= CONE_TOLERANCE
                 break
             K = tangent(A, G, contact_state)
-            delta = spsolve(K[free][:, free], -R[free])
+            delta = _linear_solve(K[free][:, free], -R[free])
             if not np.all(np.isfinite(delta)):
                 break
             update = np.zeros(nu_ + np_)

@@ -3,7 +3,8 @@
 Default meshes (static 0.01 in, dynamic C/(16 f) = 0.055 in); imports and a
 warm-up run are excluded; the best of ``--repeat`` runs is reported. Goal: < 5 s each.
 Issue 25: one finite-strain Fig. 8 solve (default section and mesh, 10 % compression, μ = 0: the case that
-gives the paper's 1.25), goal < 60 s, timed once after its warm-up.
+gives the paper's 1.25, and μ = 0.6, where the slip front crosses the block edge), goal < 60 s each, timed once
+after its warm-up.
 
     .venv/bin/python tests/benchmarks/bench_tread_fe.py [--json] [--repeat 2]
 """
@@ -40,6 +41,7 @@ def main(argv=None):
     static_s, rib = _best(lambda: rib_analysis(TreadSection(rib_ratio=0.5)), args.repeat)
     dynamic_s, frf = _best(tread_frf, args.repeat)
     finite_s, block = _best(lambda: finite_strain.single_block(friction=0.0), 1)
+    friction_s, rough = _best(lambda: finite_strain.single_block(friction=0.6), 1)
     report = {
         "static_rib_analysis_s": round(static_s, 3),
         "static_rib_factor": round(rib.rib_factor, 4),
@@ -51,6 +53,10 @@ def main(argv=None):
         "finite_strain_edge_ratio": round(block.result.edge_to_centre_ratio, 4),
         "finite_strain_load_steps": len(block.steps),
         "finite_strain_newton_iterations": sum(step.iterations for step in block.steps),
+        "finite_strain_mu06_s": round(friction_s, 3),
+        "finite_strain_mu06_edge_ratio": round(rough.result.edge_to_centre_ratio, 4),
+        "finite_strain_mu06_load_steps": len(rough.steps),
+        "finite_strain_mu06_newton_iterations": sum(step.iterations for step in rough.steps),
         "finite_strain_goal_s": 60.0,
     }
     if args.json:
@@ -63,6 +69,9 @@ def main(argv=None):
         print(f"finite-strain Fig. 8 block (10 %, μ = 0)       {finite_s:6.2f} s   "
               f"edge ratio {block.result.edge_to_centre_ratio:.4f}, {len(block.steps)} load steps, "
               f"{report['finite_strain_newton_iterations']} Newton iterations   goal: < 60 s")
+        print(f"finite-strain Fig. 8 block (10 %, μ = 0.6)     {friction_s:6.2f} s   "
+              f"edge ratio {rough.result.edge_to_centre_ratio:.4f}, {len(rough.steps)} load steps, "
+              f"{report['finite_strain_mu06_newton_iterations']} Newton iterations   goal: < 60 s")
     return 0
 
 

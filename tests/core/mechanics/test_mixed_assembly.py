@@ -1,0 +1,39 @@
+"""The vectorised mixed tangent equals scikit-fem's assembly of the same forms (the reference)."""
+
+import numpy as np
+import pytest
+from skfem import Basis, BilinearForm, ElementQuad1, ElementQuad2, ElementVector, MeshQuad, asm
+
+from core.mechanics.hyperelastic import rubber, stress_and_tangent
+from core.mechanics.mixed_assembly import MixedTangent
+
+
+@BilinearForm
+def reference_uu(du, v, w):
+    return np.einsum("ijkl...,kl...,ij...", np.asarray(w.A), du.grad, v.grad)
+
+
+@BilinearForm
+def reference_up(dp, v, w):
+    return np.einsum("ij...,ij...", np.asarray(w.G), v.grad) * dp
+
+
+@pytest.mark.parametrize("model, share", [("neo-hookean", 0.0), ("mooney-rivlin", 0.3)])
+def test_the_blocks_equal_scikit_fem_on_a_distorted_deformed_mesh(model, share):
+    mesh = MeshQuad.init_tensor(np.linspace(0, 2e-3, 4), np.linspace(0, 1e-3, 3))
+    rng = np.random.default_rng(3)
+    mesh = MeshQuad(mesh.p + rng.uniform(-1e-4, 1e-4, mesh.p.shape) * (mesh.p > 0) * (mesh.p < 1e-3), mesh.t)
+    ub = Basis(mesh, ElementVector(ElementQuad2()), intorder=4)
+    pb = Basis(mesh, ElementQuad1(), quadrature=ub.quadrature)
+    u = rng.uniform(-5e-5, 5e-5, ub.N)  # a general finite deformation (strains of some 10 %)
+    p = rng.uniform(-1e5, 1e5, pb.N)
+    F = ub.interpolate(u).grad + np.eye(2)[:, :, None, None]
+    _, A, G, J = stress_and_tangent(rubber(3.6e6, 0.49, model, share), np.asarray(F), np.asarray(pb.interpolate(p)))
+    assert np.all(J > 0)
+    assembly = MixedTangent(ub, pb)
+    expected_uu, expected_up = asm(reference_uu, ub, A=A).toarray(), asm(reference_up, pb, ub, G=G).toarray()
+    np.testing.assert_allclose(assembly.displacement_block(A).toarray(), expected_uu,
+                               atol=1e-12 * np.abs(expected_uu).max())
+    np.testing.assert_allclose(assembly.coupling_block(G).toarray(), expected_up,
+                               atol=1e-12 * np.abs(expected_up).max())
+    assert np.abs(expected_uu - expected_uu.T).max() < 1e-9 * np.abs(expected_uu).max()  # A has major symmetry
