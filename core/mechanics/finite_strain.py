@@ -45,6 +45,7 @@ import numpy as np
 
 from .._checks import positive_scalar
 from ..errors import TreadexError
+from ._mixed_assembly import MixedTangent
 from .contact_friction import friction_coefficient, road_contact
 from .fe_static import (
     EDGE_BAND,
@@ -56,7 +57,6 @@ from .fe_static import (
     rib_nodes,
 )
 from .hyperelastic import rubber, stress_and_tangent
-from .mixed_assembly import MixedTangent
 from .section import TreadSection, mesh_block_on_base, mesh_rib_cell
 
 #: Default compression: the road's displacement over the tread height [-].

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from skfem import Basis, BilinearForm, ElementQuad1, ElementQuad2, ElementVector, MeshQuad, asm
 
+from core.mechanics._mixed_assembly import MixedTangent
 from core.mechanics.hyperelastic import rubber, stress_and_tangent
-from core.mechanics.mixed_assembly import MixedTangent
 
 
 @BilinearForm
