@@ -1,4 +1,4 @@
-"""The vectorised mixed tangent equals scikit-fem's assembly of the same forms (the reference)."""
+"""Finite-strain fast paths against their references: the tangent against scikit-fem, the solve against spsolve."""
 
 import numpy as np
 import pytest
@@ -37,3 +37,21 @@ def test_the_blocks_equal_scikit_fem_on_a_distorted_deformed_mesh(model, share):
     np.testing.assert_allclose(assembly.coupling_block(G).toarray(), expected_up,
                                atol=1e-12 * np.abs(expected_up).max())
     assert np.abs(expected_uu - expected_uu.T).max() < 1e-9 * np.abs(expected_uu).max()  # A has major symmetry
+
+
+def test_the_symmetric_mode_solve_equals_the_default_solve_and_falls_back_where_it_cannot_pivot():
+    from scipy.sparse import bmat, csc_matrix
+    from scipy.sparse import random as sparse_random
+    from scipy.sparse.linalg import spsolve
+
+    from core.mechanics.finite_strain import _linear_solve
+
+    rng = np.random.default_rng(5)
+    stiff = sparse_random(40, 40, density=0.1, random_state=rng)
+    stiff = stiff @ stiff.T + 40 * np.eye(40)
+    coupling = sparse_random(40, 10, density=0.2, random_state=rng)
+    saddle = csc_matrix(bmat([[stiff, coupling], [coupling.T, -1e-3 * np.eye(10)]]))  # the mixed tangent's shape
+    b = rng.standard_normal(50)
+    np.testing.assert_allclose(_linear_solve(saddle, b), spsolve(saddle, b), rtol=1e-9, atol=1e-12)
+    swap = csc_matrix(np.array([[0.0, 1.0], [1.0, 0.0]]))  # a zero pivot without row exchanges
+    np.testing.assert_allclose(_linear_solve(swap, np.array([2.0, 3.0])), [3.0, 2.0])
