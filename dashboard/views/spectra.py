@@ -22,6 +22,10 @@ from .zoom import KeptZoom
 #: The kind drawn as band levels; the others are spectra (curves).
 BANDS = "1/3 octave"
 
+#: The Window selector's tooltip on a run of whole revolutions, when it is disabled.
+PERIODIC_WINDOW = ("A run of whole revolutions is analysed with exact lines (the rectangular window): "
+                   "a window applies to a partial revolution only.")
+
 
 class SpectraView(TabView):
     """Amplitude, PSD, order and 1/3-octave spectra of a zone with pitch, tread and Nyquist markers."""
@@ -31,7 +35,8 @@ class SpectraView(TabView):
                           doc="Spectrum kind.")
     a_weighted = param.Boolean(default=False, precedence=3, label="A-weighted", doc="A-weight the 1/3-octave levels.")
     window = param.Selector(default="hann", objects=["hann", "boxcar", "flattop", "blackman"], precedence=4,
-                            doc="Window of the amplitude spectrum.")
+                            doc="Window of the amplitude spectrum of a partial revolution "
+                                "(a run of whole revolutions is analysed with exact lines).")
     harmonics = param.Integer(default=5, bounds=(0, 50), precedence=5, doc="Pitch harmonics to mark.")
     spectrum_kind = param.Selector(default="amplitude", objects=["amplitude", "PSD", "orders"], precedence=-1,
                                    doc="The spectrum kind the curve plot draws (the last kind chosen but the bands).")
@@ -53,11 +58,14 @@ class SpectraView(TabView):
                                             self.param.a_weighted))
         self.pane = pn.pane.HoloViews(self._bands if self.kind == BANDS else self._curves, linked_axes=False,
                                       sizing_mode="stretch_width")
+        self._window = pn.widgets.Select.from_param(self.param.window, width=130)
+        self._window_applies()
+        self.param.watch(lambda e: self._window_applies(), "run")
         # a wrapping row: the controls take two lines in a narrow window rather than run off its edge
         controls = pn.FlexBox(
             pn.widgets.Select.from_param(self.param.zone, width=170),
             pn.widgets.Select.from_param(self.param.kind, width=140),
-            pn.widgets.Select.from_param(self.param.window, width=130),
+            self._window,
             pn.widgets.IntSlider.from_param(self.param.harmonics, width=180),
             pn.widgets.Checkbox.from_param(self.param.a_weighted, width=120, align="end"),
             sizing_mode="stretch_width", align_items="end",
@@ -75,6 +83,12 @@ class SpectraView(TabView):
             self.param.zone.objects = names
         if self.zone not in names:
             self.zone = names[0]
+
+    def _window_applies(self):
+        """The window applies to a partial revolution only: a run of whole revolutions is analysed with exact lines."""
+        periodic = self.run is not None and self.run.periodic
+        self._window.disabled = periodic
+        self._window.description = PERIODIC_WINDOW if periodic else self.param.window.doc
 
     def markers(self, maximum):
         """The markers of the run shown, up to ``maximum`` [Hz] (see :func:`core.spectra.spectrum_markers`)."""
