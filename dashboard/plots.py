@@ -213,7 +213,10 @@ def drawing_outlines(result, units):
         for role, points in band.outline_rings()]
     # a colour by role only where there are paths: Bokeh cannot map a dimension of no paths
     colour = hv.dim("role").categorize(ROLE_COLOURS, default=ROLE_COLOURS["rib"]) if paths else ROLE_COLOURS["contact"]
-    return hv.Path(paths, kdims=["across", "along"], vdims=["role"]).opts(color=colour, line_width=1.5, tools=[])
+    # Contours: one colour per ring (a Path coloured by a dimension is cut into a line per segment, and a band of
+    # 1,178 rings took 450 s to render)
+    return hv.Contours(paths, kdims=["across", "along"], vdims=["role"]).opts(color=colour, line_width=1.5,
+                                                                             tools=[])
 
 
 def histories(run, units, names):
