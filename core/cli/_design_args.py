@@ -340,10 +340,15 @@ def _source_tread(source, changes):
         return TreadDesign.from_image(*_file_parts(read_input("SOURCE", path)), **changes)
     if source in list_patterns():
         return TreadDesign(pattern=source, **changes)
+    from ..tread.cad.library import drawing_metadata, list_drawings
+
+    if source in list_drawings():  # a library drawing by name, as its file would be read
+        return TreadDesign.from_drawing(*_file_parts(read_input("SOURCE", drawing_metadata(source)["path"])),
+                                        **changes)
     if path.suffix or "/" in source or "\\" in source:
         raise TreadexError(f"SOURCE: file not found: {source}")
     raise TreadexError(f"SOURCE: {source!r} is neither an image file nor a library pattern; valid: "
-                       f"{', '.join(list_patterns())}")
+                       f"{', '.join(list_patterns() + list_drawings())}")
 
 
 def footprint_from_args(args, base=None, prefix=""):

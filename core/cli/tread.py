@@ -34,7 +34,8 @@ def register(subparsers):
         formatter_class=DesignHelpFormatter,
     )
     add_tread_options(parser)
-    parser.add_argument("--list", action="store_true", help="list the library patterns and exit")
+    parser.add_argument("--list", action="store_true",
+                        help="list the library patterns, then the library's CAD drawings, and exit")
     parser.add_argument("--save-annotations", metavar="A.json",
                         help="write every region as an editable annotation file")
     parser.add_argument("--out", metavar="tread.npz", help="write the TreadPattern (.npz, no pickles)")
@@ -61,11 +62,13 @@ def run(args):
     from ..tread.rib_factor import rib_factor_law
 
     if args.list:
-        names = list_patterns()
+        from ..tread.cad.library import list_drawings
+
+        names, drawings = list_patterns(), list_drawings()  # a drawing's name is a SOURCE too
         if args.json:
-            emit_json({"patterns": names})
+            emit_json({"patterns": names, "drawings": drawings})
         else:
-            sys.stdout.write("\n".join(names) + "\n")
+            sys.stdout.write("\n".join(names + drawings) + "\n")
         return 0
     tread = tread_from_args(args)
     settings = tread.resolved()
